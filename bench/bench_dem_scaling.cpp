@@ -6,60 +6,62 @@
 
 #include "repose/dem/world.h"
 
-// Cost of one DEM step against the number of spheres (docs/PERFORMANCE.md "DEM vs LIGGGHTS"):
-// N spheres (r 3 mm, the heap-lift material) stacked 10 layers deep in a steel box whose
-// footprint grows with N, so the contacts per sphere stay the same and the cost per
-// sphere-step should stay flat if the solver is linear in N. The lattice is squeezed by
-// 0.1 % and jittered so that every sphere carries real Hertz–Mindlin contacts. `shuffled` adds
-// the spheres in random order, as a particle factory does (memory order unrelated to space);
-// otherwise in lattice order (neighbours close in memory).
+// Cost of one DEM step against the number of spheres (docs/PERFORMANCE.md "DEM vs LIGGGHTS",
+// issue 4: "cost grows linearly with the number of spheres"). Every sphere is in the same local
+// state whatever N, so the cost per sphere-step must stay flat if the solver is linear in N:
+// N spheres (r 3 mm, the heap-lift material) in columns of 10 resting on a steel floor under
+// gravity, each sphere in Hertz–Mindlin contact (with history) with the one below, the columns
+// 2 % apart (their neighbours are in the Verlet list, not touching). The lattice and the floor
+// move together at 0.2 m/s, so nothing slides but the list is rebuilt every ~125 steps and the
+// rebuild is part of the cost. `shuffled` adds the spheres in random order, as a particle factory
+// does; the solver's spatial re-sort must then recover the locality of the lattice order.
 namespace {
 
-dem::World stackedBox(int spheres, int threads, bool shuffled) {
-  constexpr double r = 0.003, pitch = 2 * r * 0.999;
+dem::World movingLattice(int spheres, int threads, bool shuffled) {
+  constexpr double r = 0.003, vertical = 2 * r, lateral = 2 * r * 1.02;
   constexpr int layers = 10;
-  const int perLayer = (spheres + layers - 1) / layers;
-  const int nx = static_cast<int>(std::lround(std::sqrt(perLayer)));
-  const int ny = (perLayer + nx - 1) / nx;
+  const int columns = (spheres + layers - 1) / layers;
+  const int nx = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(columns))));
   dem::WorldDef def;
   def.threads = threads;
   dem::World world(def);
   const dem::MaterialId seed = world.addMaterial({8.4e6, 0.35, 461});
   const dem::MaterialId steel = world.addMaterial({8.2e10, 0.28, 7850});
-  const dem::PairDef pair{0.41, 0.4, 0.05};
-  world.setPairProperties(seed, seed, pair);
-  world.setPairProperties(seed, steel, pair);
-  world.setPairProperties(steel, steel, pair);
+  world.setPairProperties(seed, seed, {0.41, 0.4, 0.05});
+  world.setPairProperties(seed, steel, {0.41, 0.4, 0.05});
+  const Eigen::Vector3d drift(0.2, 0, 0);
+  world.addPlane({Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), steel, drift});
   const dem::ClumpTypeId ball = world.addClumpType({{Eigen::Vector3d::Zero()}, {r}}, seed);
-  std::mt19937 rng(12345);
-  std::uniform_real_distribution<double> jitter(-0.02 * r, 0.02 * r);
-  std::vector<dem::Pose> poses;
+  std::vector<Eigen::Vector3d> centres;
   for (int k = 0; k < spheres; ++k) {
-    const int layer = k / perLayer, inLayer = k % perLayer;
-    dem::Pose p;
-    p.position = {r + pitch * (inLayer % nx) + jitter(rng), r + pitch * (inLayer / nx) + jitter(rng),
-                  r + pitch * layer};
-    poses.push_back(p);
+    const int column = k / layers, layer = k % layers;
+    centres.emplace_back(lateral * (column % nx), lateral * (column / nx), r + vertical * layer);
   }
-  if (shuffled) std::shuffle(poses.begin(), poses.end(), rng);
-  world.addClumps(ball, poses);
-  world.addBox(
-      {Eigen::Vector3d::Zero(), Eigen::Vector3d(pitch * nx + 2 * r, pitch * ny + 2 * r, pitch * (layers + 20)), steel});
-  for (int s = 0; s < 200; ++s) world.step();  // contacts and history established, untimed
+  if (shuffled) std::shuffle(centres.begin(), centres.end(), std::mt19937(12345));
+  for (const Eigen::Vector3d& c : centres) {
+    dem::ClumpInit init{dem::Pose{c}};
+    init.velocity = drift;
+    world.addClump(ball, init);
+  }
+  for (int s = 0; s < 2000; ++s) world.step();  // the columns settle under their weight, untimed
   return world;
 }
 
-void BM_DemStepStackedSpheres(benchmark::State& state) {
+void BM_DemStepMovingLattice(benchmark::State& state) {
   const int spheres = static_cast<int>(state.range(0));
-  dem::World world = stackedBox(spheres, static_cast<int>(state.range(1)), state.range(2) != 0);
+  dem::World world = movingLattice(spheres, static_cast<int>(state.range(1)), state.range(2) != 0);
+  world.resetProfile();
   for (auto _ : state) world.step();
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(world.sphereCount()));
+  const dem::Profile& p = world.profile();
+  const double steps = static_cast<double>(std::max<std::int64_t>(1, p.steps));
   state.counters["contacts_per_sphere"] =
-      static_cast<double>(world.contactCount()) / static_cast<double>(world.sphereCount());
+      static_cast<double>(p.pairContacts + p.wallContacts) / steps / static_cast<double>(world.sphereCount());
+  state.counters["rebuilds_per_1k_steps"] = 1000.0 * static_cast<double>(p.listRebuilds) / steps;
 }
-BENCHMARK(BM_DemStepStackedSpheres)
+BENCHMARK(BM_DemStepMovingLattice)
     ->ArgNames({"spheres", "threads", "shuffled"})
-    ->ArgsProduct({{2000, 8000, 32000}, {1, 2}, {0, 1}})
+    ->ArgsProduct({{2000, 8000, 32000, 128000}, {1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(1.0);

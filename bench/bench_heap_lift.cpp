@@ -203,17 +203,20 @@ int run(const Options& o) {
   const dem::Profile& p = world.profile();
   const double n = static_cast<double>(world.sphereCount());
   const double rate = n * static_cast<double>(steps) / wall;
+  auto perStep = [&p](std::int64_t total) { return static_cast<double>(total) / static_cast<double>(p.steps); };
   if (o.json) {
     std::printf(
         "{\"case\": \"%s\", \"threads\": %d, \"spheres\": %zu, \"bodies\": %zu, \"time_step_s\": %.6e, \"steps\": %ld, "
         "\"wall_s\": %.3f, \"cpu_s\": %.3f, "
         "\"sphere_steps_per_s\": %.4e, \"profile_s\": {\"integrate\": %.3f, \"neighbours\": %.3f, \"contacts\": %.3f, "
         "\"gather\": %.3f}, "
-        "\"list_rebuilds\": %lld, \"contacts_per_sphere\": %.3f, \"pose_fit_rms_m\": %.2e, \"repose_heap\": %s, "
+        "\"list_rebuilds\": %lld, \"contacts_per_sphere\": %.3f, \"per_step\": {\"listed_pairs\": %.0f, "
+        "\"pair_contacts\": %.0f, \"wall_contacts\": %.0f}, \"pose_fit_rms_m\": %.2e, \"repose_heap\": %s, "
         "\"liggghts_heap\": %s}\n",
         o.caseName.c_str(), o.threads, world.sphereCount(), world.bodyCount(), dt, steps, wall, cpu, rate, p.integrate,
         p.neighbours, p.contacts, p.gather, static_cast<long long>(p.listRebuilds), contactSum / contactSamples / n,
-        worstFit, summaryJson(mine).c_str(), theirs.c_str());
+        perStep(p.pairsListed), perStep(p.pairContacts), perStep(p.wallContacts), worstFit, summaryJson(mine).c_str(),
+        theirs.c_str());
   } else {
     std::printf("case %s, %d thread(s): %zu spheres in %zu bodies, dt %.4e s, %ld steps\n", o.caseName.c_str(),
                 o.threads, world.sphereCount(), world.bodyCount(), dt, steps);

@@ -10,10 +10,20 @@ action=${1:?usage: slurm-local.sh start|stop STATE_DIR}
 state=$(mkdir -p "${2:?usage: slurm-local.sh start|stop STATE_DIR}" && cd "$2" && pwd)
 conf=$state/slurm.conf
 
+# Waits until the daemons have exited: slurmctld writes its state files while it shuts down,
+# and a caller that removes STATE_DIR right after `stop` must not race with it.
 stop() {
+  local pids=()
   for p in slurmd slurmctld munged; do
-    [ -f "$state/$p.pid" ] && kill "$(cat "$state/$p.pid")" 2>/dev/null || true
-    rm -f "$state/$p.pid"
+    if [ -f "$state/$p.pid" ]; then
+      pid=$(cat "$state/$p.pid")
+      kill "$pid" 2>/dev/null && pids+=("$pid")
+      rm -f "$state/$p.pid"
+    fi
+  done
+  for pid in "${pids[@]}"; do
+    for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    kill -9 "$pid" 2>/dev/null || true
   done
 }
 

@@ -1,176 +1,275 @@
-// Contact forces: one pass over the Verlet pairs and one over the spheres for walls, each
-// contact writing only its own slot (no atomics, no reductions), then a gather that sums the
-// slots per body in a fixed order. The result does not depend on the number of threads.
+// Contact forces: one pass over the spheres, each computing its wall contacts and the Verlet
+// pairs of its row, every contact writing only its own slot (no atomics), then a gather that
+// sums the slots per body in a fixed order. The result does not depend on the number of threads.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+
+#include <omp.h>
 
 #include "world_impl.h"
 
 namespace dem {
 
-namespace {
-
-double reducedMass(double a, double b) {
-  return a * b / (a + b);
-}
-
-}  // namespace
-
-void World::Impl::pairForces() {
-  const std::size_t n = spheres.size();
-  const contact::Model m = model;
+double World::Impl::pairContacts(std::size_t i, std::int64_t& touching) {
+  double worst = 0;
+  const contact::Model& m = model;
   const double step = dt;
-  double worst = 0;  // largest overlap / smaller radius, for the guard
-#pragma omp parallel for schedule(dynamic, 128) num_threads(threads()) \
-    reduction(max                                                      \
-              : worst) if (n >= def.parallelThreshold)
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d xi = spheres.x[i];
-    const double ri = spheres.r[i];
-    const std::uint32_t bi = spheres.body[i];
-    const MaterialId mi = spheres.material[i];
-    for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p) {
-      const std::uint32_t j = pairs.j[p];
-      const Eigen::Vector3d d = spheres.x[j] - xi;
-      const double rj = spheres.r[j];
-      const double dist2 = d.squaredNorm();
-      const double sum = ri + rj;
-      if (dist2 >= sum * sum) {
-        if (pairs.touching[p]) {
-          pairs.touching[p] = 0;
-          pairs.history[p] = {};
-          pairs.force[p].setZero();
-          pairs.torqueI[p].setZero();
-          pairs.torqueJ[p].setZero();
-        }
-        continue;
+  const Eigen::Vector3d xi = spheres.x[i];
+  const double ri = spheres.r[i], invRi = spheres.invR[i];
+  const std::uint32_t bi = spheres.body[i];
+  const MaterialId mi = spheres.material[i];
+  for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p) {
+    const std::uint32_t j = pairs.j[p];
+    const Eigen::Vector3d d = spheres.x[j] - xi;
+    const double rj = spheres.r[j];
+    const double dist2 = d.squaredNorm();
+    const double sum = ri + rj;
+    if (dist2 >= sum * sum) {
+      if (pairs.touching[p]) {
+        pairs.touching[p] = 0;
+        pairs.history[p] = {};
       }
-      const double dist = std::sqrt(dist2);
-      const std::uint32_t bj = spheres.body[j];
-      contact::Contact c{};
-      c.n = d / dist;
-      c.overlap = sum - dist;
-      worst = std::max(worst, c.overlap / std::min(ri, rj));
-      const Eigen::Vector3d cp = xi + (ri - 0.5 * c.overlap) * c.n;
-      const Eigen::Vector3d armI = cp - bodies.x[bi], armJ = cp - bodies.x[bj];
+      continue;
+    }
+    // Divisions are the slow operations here: one reciprocal, and the pair's R* and m* come
+    // precomputed with the list.
+    const double dist = std::sqrt(dist2), invDist = 1 / dist;
+    const std::uint32_t bj = spheres.body[j];
+    contact::Contact c{};
+    c.n = d * invDist;
+    c.overlap = sum - dist;
+    worst = std::max(worst, c.overlap * std::max(invRi, spheres.invR[j]));
+    // Contact point cp = x_i + (R_i − δ/2) n. Two single spheres (centre = centre of mass) have
+    // their arms along n, cp − x_i = a_i n and cp − x_j = −a_j n, which saves two cross
+    // products and the body positions; clumps need the arms themselves.
+    const bool spheresOnly = bodies.isotropic[bi] && bodies.isotropic[bj];
+    const double ai = ri - 0.5 * c.overlap, aj = rj - 0.5 * c.overlap;
+    Eigen::Vector3d armI = Eigen::Vector3d::Zero(), armJ = Eigen::Vector3d::Zero();
+    if (spheresOnly) {
+      c.vRel = bodies.v[bi] - bodies.v[bj] + (ai * bodies.w[bi] + aj * bodies.w[bj]).cross(c.n);
+    } else {
+      const Eigen::Vector3d cp = xi + ai * c.n;
+      armI = cp - bodies.x[bi];
+      armJ = cp - bodies.x[bj];
       c.vRel = (bodies.v[bi] + bodies.w[bi].cross(armI)) - (bodies.v[bj] + bodies.w[bj].cross(armJ));
-      c.rStar = ri * rj / sum;
-      c.mStar = reducedMass(bodies.mass[bi], bodies.mass[bj]);
-      c.omegaI = bodies.w[bi];
-      c.omegaJ = bodies.w[bj];
-      c.wall = false;
-      if (m.rolling == contact::Rolling::typeA) {
-        // A single sphere's lever is R − δ/2 exactly; a clump's needs the norm.
-        c.leverI = bodies.sphereCount[bi] == 1 ? ri - 0.5 * c.overlap : armI.norm();
-        c.leverJ = bodies.sphereCount[bj] == 1 ? rj - 0.5 * c.overlap : armJ.norm();
-        c.inertiaOverDtI = bodies.minInertia[bi] / step;
-        c.inertiaOverDtJ = bodies.minInertia[bj] / step;
-      } else if (m.rolling == contact::Rolling::typeC) {
-        const double li = armI.squaredNorm(), lj = armJ.squaredNorm();
-        c.rollingInertia = 1 / (1 / (bodies.minInertia[bi] + bodies.mass[bi] * li) +
-                                1 / (bodies.minInertia[bj] + bodies.mass[bj] * lj));
-      }
-      const contact::Result r =
-          contact::contactForce(m, materials.pair(mi, spheres.material[j]), c, pairs.history[p], step);
-      pairs.touching[p] = 1;
-      pairs.force[p] = r.force;
+    }
+    c.rStar = pairs.rStar[p];
+    c.mStar = pairs.mStar[p];
+    c.omegaI = bodies.w[bi];
+    c.omegaJ = bodies.w[bj];
+    c.wall = false;
+    if (m.rolling == contact::Rolling::typeA) {
+      c.leverI = bodies.isotropic[bi] ? ai : armI.norm();
+      c.leverJ = bodies.isotropic[bj] ? aj : armJ.norm();
+      c.inertiaOverDtI = bodies.minInertia[bi] * invDt;
+      c.inertiaOverDtJ = bodies.minInertia[bj] * invDt;
+    } else if (m.rolling == contact::Rolling::typeC) {
+      const double li = spheresOnly ? ai * ai : armI.squaredNorm(), lj = spheresOnly ? aj * aj : armJ.squaredNorm();
+      c.rollingInertia =
+          1 / (1 / (bodies.minInertia[bi] + bodies.mass[bi] * li) + 1 / (bodies.minInertia[bj] + bodies.mass[bj] * lj));
+    }
+    const contact::Result r =
+        contact::contactForce(m, materials.pair(mi, spheres.material[j]), c, pairs.history[p], step);
+    pairs.touching[p] = 1;
+    ++touching;
+    pairs.force[p] = r.force;
+    if (spheresOnly) {
+      const Eigen::Vector3d nf = c.n.cross(r.force);
+      pairs.torqueI[p] = ai * nf + r.rollingI;
+      pairs.torqueJ[p] = aj * nf + r.rollingJ;
+    } else {
       pairs.torqueI[p] = armI.cross(r.force) + r.rollingI;
       pairs.torqueJ[p] = armJ.cross(-r.force) + r.rollingJ;
     }
   }
-  worstPairOverlap = worst;
+  return worst;
 }
 
-void World::Impl::wallForces() {
-  const std::size_t n = spheres.size(), nw = walls.size();
-  worstWallOverlap = 0;
-  if (nw == 0) return;
-  const contact::Model m = model;
-  const double step = dt;
+double World::Impl::wallContacts(std::size_t s, std::int64_t& touching) {
   double worst = 0;
-#pragma omp parallel for schedule(static) num_threads(threads()) reduction(max : worst) if (n >= def.parallelThreshold)
-  for (std::size_t s = 0; s < n; ++s) {
-    const Eigen::Vector3d xs = spheres.x[s];
-    const double rs = spheres.r[s];
-    const std::uint32_t b = spheres.body[s];
-    Eigen::Vector3d fSum = Eigen::Vector3d::Zero(), tSum = Eigen::Vector3d::Zero();
-    for (std::size_t k = 0; k < nw; ++k) {
-      const Wall& wall = walls[k];
-      contact::History& h = wallHistory[s * nw + k];
-      // Normal from the sphere to the wall and the overlap.
-      Eigen::Vector3d n;
-      double overlap;
-      if (wall.kind == WallKind::plane) {
-        const double gap = (xs - wall.point).dot(wall.normal);
-        overlap = rs - gap;
-        n = -wall.normal;
-      } else {
-        const double z = xs.z() - wall.point.z();
-        const Eigen::Vector3d radial(xs.x() - wall.point.x(), xs.y() - wall.point.y(), 0);
-        const double rho = radial.norm();
-        overlap = rho + rs - wall.radius;
-        // Only the inner face between the rims, touched from inside (centre within the radius).
-        if (z < 0 || z > wall.height || rho == 0 || rho >= wall.radius)
-          overlap = -1;
-        else
-          n = radial / rho;
+  const std::size_t nw = walls.size();
+  const Eigen::Vector3d xs = spheres.x[s];
+  const double rs = spheres.r[s];
+  Eigen::Vector3d fSum = Eigen::Vector3d::Zero(), tSum = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < nw; ++k) {
+    const Wall& wall = walls[k];
+    // Normal from the sphere to the wall and the overlap; most spheres touch no wall, so the
+    // test avoids the square root and the history is written only when a contact ends.
+    Eigen::Vector3d n;
+    double overlap = -1;
+    if (wall.kind == WallKind::plane) {
+      const double gap = (xs - wall.point).dot(wall.normal);
+      overlap = rs - gap;
+      n = -wall.normal;
+    } else {
+      // Only the inner face between the rims, touched from inside (centre within the radius).
+      const double z = xs.z() - wall.point.z();
+      const double dx = xs.x() - wall.point.x(), dy = xs.y() - wall.point.y();
+      const double rho2 = dx * dx + dy * dy, inner = wall.radius - rs;
+      if (z >= 0 && z <= wall.height && rho2 < wall.radius * wall.radius && (inner < 0 || rho2 > inner * inner)) {
+        const double rho = std::sqrt(rho2);
+        if (rho > 0) {
+          overlap = rho + rs - wall.radius;
+          n = Eigen::Vector3d(dx, dy, 0) * (1 / rho);
+        }
       }
-      if (overlap <= 0) {
-        h = {};
-        continue;
-      }
-      worst = std::max(worst, overlap / rs);
-      contact::Contact c{};
-      c.n = n;
-      c.overlap = overlap;
-      const Eigen::Vector3d cp = xs + (rs - 0.5 * overlap) * n;
-      const Eigen::Vector3d arm = cp - bodies.x[b];
-      c.vRel = bodies.v[b] + bodies.w[b].cross(arm) - wall.velocity;
-      c.rStar = rs;
-      c.mStar = bodies.mass[b];
-      c.omegaI = bodies.w[b];
-      c.omegaJ.setZero();
-      c.wall = true;
-      c.leverI = bodies.sphereCount[b] == 1 ? rs - 0.5 * overlap : arm.norm();
-      c.leverJ = 0;
-      c.inertiaOverDtI = bodies.minInertia[b] / step;
-      c.inertiaOverDtJ = 0;
-      c.rollingInertia = bodies.minInertia[b] + bodies.mass[b] * arm.squaredNorm();
-      const contact::Result r =
-          contact::contactForce(m, materials.pair(spheres.material[s], wall.material), c, h, step);
-      fSum += r.force;
-      tSum += arm.cross(r.force) + r.rollingI;
     }
-    spheres.wallF[s] = fSum;
-    spheres.wallT[s] = tSum;
+    const std::size_t slot = s * nw + k;
+    if (overlap <= 0) {
+      if (wallTouching[slot]) {
+        wallTouching[slot] = 0;
+        wallHistory[slot] = {};
+      }
+      continue;
+    }
+    const std::uint32_t b = spheres.body[s];
+    worst = std::max(worst, overlap * spheres.invR[s]);
+    contact::Contact c{};
+    c.n = n;
+    c.overlap = overlap;
+    const Eigen::Vector3d cp = xs + (rs - 0.5 * overlap) * n;
+    const Eigen::Vector3d arm = cp - bodies.x[b];
+    c.vRel = bodies.v[b] + bodies.w[b].cross(arm) - wall.velocity;
+    c.rStar = rs;
+    c.mStar = bodies.mass[b];
+    c.omegaI = bodies.w[b];
+    c.omegaJ.setZero();
+    c.wall = true;
+    if (model.rolling == contact::Rolling::typeA) {
+      c.leverI = bodies.isotropic[b] ? rs - 0.5 * overlap : arm.norm();
+      c.inertiaOverDtI = bodies.minInertia[b] * invDt;
+    } else if (model.rolling == contact::Rolling::typeC) {
+      c.rollingInertia = bodies.minInertia[b] + bodies.mass[b] * arm.squaredNorm();
+    }
+    const contact::Result r =
+        contact::contactForce(model, materials.pair(spheres.material[s], wall.material), c, wallHistory[slot], dt);
+    wallTouching[slot] = 1;
+    ++touching;
+    fSum += r.force;
+    tSum += arm.cross(r.force) + r.rollingI;
   }
-  worstWallOverlap = worst;
+  spheres.wallF[s] = fSum;
+  spheres.wallT[s] = tSum;
+  return worst;
 }
 
-void World::Impl::gather() {
-  const std::size_t nb = bodies.size();
-  const Eigen::Vector3d g = def.gravity;
-#pragma omp parallel for schedule(static) num_threads(threads()) if (nb >= def.parallelThreshold)
-  for (std::size_t b = 0; b < nb; ++b) {
-    Eigen::Vector3d f = bodies.mass[b] * g, t = Eigen::Vector3d::Zero();
-    const std::uint32_t s0 = bodies.firstSphere[b], s1 = s0 + bodies.sphereCount[b];
-    for (std::uint32_t s = s0; s < s1; ++s) {
-      for (std::uint32_t p = pairs.rowStart[s]; p < pairs.rowStart[s + 1]; ++p) {
-        if (!pairs.touching[p]) continue;
-        f += pairs.force[p];
-        t += pairs.torqueI[p];
-      }
-      for (std::uint32_t k = pairs.colStart[s]; k < pairs.colStart[s + 1]; ++k) {
-        const std::uint32_t p = pairs.colPair[k];
-        if (!pairs.touching[p]) continue;
-        f -= pairs.force[p];
-        t += pairs.torqueJ[p];
-      }
-      f += spheres.wallF[s];
-      t += spheres.wallT[s];
+Eigen::Vector3d World::Impl::gatherBody(std::size_t b) {
+  Eigen::Vector3d f = bodies.mass[b] * def.gravity, t = Eigen::Vector3d::Zero();
+  const std::uint32_t s0 = bodies.firstSphere[b], s1 = s0 + bodies.sphereCount[b];
+  for (std::uint32_t s = s0; s < s1; ++s) {
+    for (std::uint32_t p = pairs.rowStart[s]; p < pairs.rowStart[s + 1]; ++p) {
+      if (!pairs.touching[p]) continue;
+      f += pairs.force[p];
+      t += pairs.torqueI[p];
     }
-    bodies.f[b] = f;
-    bodies.t[b] = t;
+    for (std::uint32_t k = pairs.colStart[s]; k < pairs.colStart[s + 1]; ++k) {
+      const std::uint32_t p = pairs.colPair[k];
+      if (!pairs.touching[p]) continue;
+      f -= pairs.force[p];
+      t += pairs.torqueJ[p];
+    }
+    f += spheres.wallF[s];
+    t += spheres.wallT[s];
+  }
+  bodies.f[b] = f;
+  bodies.t[b] = t;
+  return f;
+}
+
+bool World::Impl::computeForces(bool kick) {
+  using clock = std::chrono::steady_clock;
+  const double vmax2 = def.maxSpeed * def.maxSpeed;
+  const std::size_t parts = parallel() ? static_cast<std::size_t>(threads()) : 1;
+  const std::vector<std::uint32_t>& blocks = bodyBlocks(parts);
+  // Per block: largest overlap / radius (pair, wall), contacts, a body too fast or not finite.
+  // One cache line each: blocks of different threads must not share one (false sharing).
+  struct alignas(64) Tally {
+    double worstPair = 0, worstWall = 0;
+    std::int64_t pairs = 0, walls = 0;
+    bool bad = false;
+  };
+  std::vector<Tally> tally(parts);
+  clock::time_point contactsDone;
+  // Each thread keeps to its own block of bodies (and their spheres) in the contact pass, the
+  // gather and the kick, as in the drift: what one thread writes, the same thread reads next,
+  // so the state does not travel between the cores' caches every step.
+  auto work = [&](std::size_t part, std::size_t stride, bool master, bool team) {
+    for (std::size_t k = part; k < parts; k += stride) {
+      Tally t;  // accumulated locally, stored once
+      for (std::size_t i = sphereBegin(blocks[k]), end = sphereBegin(blocks[k + 1]); i < end; ++i) {
+        t.worstWall = std::max(t.worstWall, wallContacts(i, t.walls));
+        t.worstPair = std::max(t.worstPair, pairContacts(i, t.pairs));
+      }
+      tally[k] = t;
+    }
+    if (team) {
+#pragma omp barrier
+    }
+    if (master) contactsDone = clock::now();
+    for (std::size_t k = part; k < parts; k += stride) {
+      bool bad = false;
+      for (std::uint32_t b = blocks[k]; b < blocks[k + 1]; ++b) {
+        gatherBody(b);
+        if (!kick) continue;
+        halfKick(b, dt);
+        updateSpin(b);
+        bad = bad || !(bodies.v[b].squaredNorm() <= vmax2) || !bodies.x[b].allFinite() || !bodies.w[b].allFinite();
+      }
+      tally[k].bad = bad;
+    }
+  };
+  if (parts == 1) {
+    work(0, 1, true, false);
+  } else {
+#pragma omp parallel num_threads(static_cast <int>(parts))
+    work(static_cast<std::size_t>(omp_get_thread_num()), static_cast<std::size_t>(omp_get_num_threads()),
+         omp_get_thread_num() == 0, true);
+  }
+  bool bad = false;
+  worstPairOverlap = worstWallOverlap = 0;
+  for (const Tally& t : tally) {
+    worstPairOverlap = std::max(worstPairOverlap, t.worstPair);
+    worstWallOverlap = std::max(worstWallOverlap, t.worstWall);
+    profile.pairContacts += t.pairs;
+    profile.wallContacts += t.walls;
+    bad = bad || t.bad;
+  }
+  profile.pairsListed += static_cast<std::int64_t>(pairs.size());
+  lastContactsDone = contactsDone;
+  return bad;
+}
+
+const std::vector<std::uint32_t>& World::Impl::bodyBlocks(std::size_t parts) {
+  if (blocks.size() != parts + 1 || blocks.back() != bodies.size()) partitionBodies(parts);
+  return blocks;
+}
+
+void World::Impl::partitionBodies(std::size_t parts) {
+  // Contiguous blocks of bodies of about equal work. The weights are rough costs in ns on the
+  // 2-core VM of docs/PERFORMANCE.md: a body's drift and gather, a sphere's placement and wall
+  // tests, a listed pair's distance test and a touching contact's force. After the spatial
+  // re-sort a block is also a compact region of space.
+  constexpr double perBody = 100, perSphere = 15, perPair = 4, perContact = 80;
+  const std::size_t nb = bodies.size();
+  const bool rows = listValid && pairs.rowStart.size() == spheres.size() + 1;
+  auto weight = [&](std::size_t b) {
+    const std::uint32_t s0 = bodies.firstSphere[b], s1 = s0 + bodies.sphereCount[b];
+    double w = perBody + perSphere * (s1 - s0);
+    if (!rows) return w;
+    for (std::uint32_t p = pairs.rowStart[s0]; p < pairs.rowStart[s1]; ++p)
+      w += perPair + perContact * pairs.touching[p];
+    for (std::size_t k = s0 * wallStride; k < s1 * wallStride; ++k) w += perContact * wallTouching[k];
+    return w;
+  };
+  std::vector<double> prefix(nb + 1, 0);
+  for (std::size_t b = 0; b < nb; ++b) prefix[b + 1] = prefix[b] + weight(b);
+  blocks.assign(parts + 1, static_cast<std::uint32_t>(nb));
+  blocks[0] = 0;
+  for (std::size_t k = 1; k < parts; ++k) {
+    const double target = prefix[nb] * static_cast<double>(k) / static_cast<double>(parts);
+    blocks[k] = static_cast<std::uint32_t>(std::lower_bound(prefix.begin(), prefix.end(), target) - prefix.begin());
+    blocks[k] = std::max(blocks[k], blocks[k - 1]);
   }
 }
 

@@ -10,54 +10,62 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <omp.h>
+
+#include "small_angle.h"
 #include "world_impl.h"
 
 namespace dem {
 
 namespace {
 
-// Rotation about principal axis k by the angle h L_k / I_k: the body turns by +φ, the body
-// components of L by −φ.
+// Rotation about principal axis k by the angle φ = h L_k / I_k: the body turns by +φ, the body
+// components of L by −φ. Only the half angle's sine and cosine are evaluated; those of φ follow.
 inline void rotateAbout(int k, double h, Eigen::Quaterniond& q, Eigen::Vector3d& lBody, const Eigen::Vector3d& invI) {
-  const double phi = h * lBody[k] * invI[k];
-  const double c = std::cos(phi), s = std::sin(phi);
+  const SinCos half = sinCos(0.5 * h * lBody[k] * invI[k]);
+  const double c = half.cos * half.cos - half.sin * half.sin, s = 2 * half.sin * half.cos;
   const int a = (k + 1) % 3, b = (k + 2) % 3;
   const double la = lBody[a], lb = lBody[b];
   lBody[a] = c * la + s * lb;
   lBody[b] = -s * la + c * lb;
-  const double ch = std::cos(0.5 * phi), sh = std::sin(0.5 * phi);
-  Eigen::Quaterniond r(ch, 0, 0, 0);
-  r.vec()[k] = sh;
+  Eigen::Quaterniond r(half.cos, 0, 0, 0);
+  r.vec()[k] = half.sin;
   q = q * r;
-}
-
-// Half a step of the force and torque on body b (the "kick" of velocity Verlet).
-inline void halfKick(Bodies& bodies, std::size_t b, double h) {
-  bodies.v[b] += (0.5 * h * bodies.invMass[b]) * bodies.f[b];
-  bodies.L[b] += (0.5 * h) * bodies.t[b];
 }
 
 }  // namespace
 
-void World::Impl::kickDrift() {
+bool World::Impl::driftAndPlace() {
   const std::size_t nb = bodies.size();
   const double h = dt;
-#pragma omp parallel for schedule(static) num_threads(threads()) if (nb >= def.parallelThreshold)
-  for (std::size_t b = 0; b < nb; ++b) {
-    halfKick(bodies, b, h);
-    bodies.x[b] += h * bodies.v[b];
+  const double limit = 0.25 * skin * skin;  // (skin / 2)²: a sphere moved that far needs a new list
+  const std::size_t parts = parallel() ? static_cast<std::size_t>(threads()) : 1;
+  const std::vector<std::uint32_t>& blocks = bodyBlocks(parts);
+  std::vector<std::uint8_t> moved(parts, 0);  // per block: a sphere left its skin
+  // The threads' body blocks of the force pass (forces.cpp), for the same cache locality.
+  auto drift = [&](std::size_t b) -> bool {
+    halfKick(b, h);
+    const Eigen::Vector3d x = bodies.x[b] + h * bodies.v[b];
+    bodies.x[b] = x;
     const Eigen::Vector3d& invI = bodies.invInertia[b];
     Eigen::Quaterniond q = bodies.q[b];
+    const std::uint32_t s0 = bodies.firstSphere[b];
     if (bodies.isotropic[b]) {
-      // ω = L / I is constant over the drift: one exact rotation.
+      // ω = L / I is constant over the drift: one exact rotation by |ω| h about ω̂. A single
+      // sphere sits at its centre of mass, so neither its position nor the physics depends on
+      // the orientation, and its rotation matrix is not kept (world_impl.h).
       const Eigen::Vector3d w = bodies.L[b] * invI[0];
-      const double angle = w.norm() * h;
-      if (angle > 0) q = Eigen::Quaterniond(Eigen::AngleAxisd(angle, w.normalized())) * q;
+      const Eigen::Vector3d halfAngle = 0.5 * h * w;
+      const CosSinc cs = cosSinc(halfAngle.squaredNorm());
+      Eigen::Quaterniond r;
+      r.w() = cs.cos;
+      r.vec() = cs.sinc * halfAngle;
+      q = r * q;
       q.normalize();
       bodies.q[b] = q;
-      bodies.rot[b] = q.toRotationMatrix();
       bodies.w[b] = w;
-      continue;
+      spheres.x[s0] = x;
+      return (x - spheres.xRef[s0]).squaredNorm() > limit;
     }
     Eigen::Vector3d lBody = bodies.rot[b].transpose() * bodies.L[b];
     rotateAbout(0, 0.5 * h, q, lBody, invI);
@@ -70,37 +78,41 @@ void World::Impl::kickDrift() {
     const Eigen::Matrix3d rot = q.toRotationMatrix();
     bodies.rot[b] = rot;
     bodies.w[b] = rot * lBody.cwiseProduct(invI);
+    const std::uint32_t s1 = s0 + bodies.sphereCount[b];
+    bool far = false;
+    for (std::uint32_t s = s0; s < s1; ++s) {
+      const Eigen::Vector3d xs = x + rot * spheres.offset[s];
+      spheres.x[s] = xs;
+      far = far || (xs - spheres.xRef[s]).squaredNorm() > limit;
+    }
+    return far;
+  };
+  if (parts == 1) {
+    bool far = false;
+    for (std::size_t b = 0; b < nb; ++b) far = drift(b) || far;
+    moved[0] = far;
+  } else {
+#pragma omp parallel num_threads(static_cast <int>(parts))
+    {
+      const auto stride = static_cast<std::size_t>(omp_get_num_threads());
+      for (auto k = static_cast<std::size_t>(omp_get_thread_num()); k < parts; k += stride) {
+        bool far = false;  // local: neighbouring flags share a cache line
+        for (std::size_t b = blocks[k]; b < blocks[k + 1]; ++b) far = drift(b) || far;
+        moved[k] = far;
+      }
+    }
   }
   for (Wall& w : walls) w.point += h * w.velocity;
+  return !listValid || std::find(moved.begin(), moved.end(), 1) != moved.end();
 }
 
-void World::Impl::placeSpheres() {
-  const std::size_t n = spheres.size();
-#pragma omp parallel for schedule(static) num_threads(threads()) if (n >= def.parallelThreshold)
-  for (std::size_t s = 0; s < n; ++s) {
-    const std::uint32_t b = spheres.body[s];
-    spheres.x[s] = bodies.x[b] + bodies.rot[b] * spheres.offset[s];
-  }
-}
-
-void World::Impl::kick() {
-  const std::size_t nb = bodies.size();
-  const double h = dt;
-#pragma omp parallel for schedule(static) num_threads(threads()) if (nb >= def.parallelThreshold)
-  for (std::size_t b = 0; b < nb; ++b) {
-    halfKick(bodies, b, h);
-    const Eigen::Matrix3d& rot = bodies.rot[b];
-    bodies.w[b] = rot * (rot.transpose() * bodies.L[b]).cwiseProduct(bodies.invInertia[b]);
-  }
-}
-
-void World::Impl::guard() const {
-  const std::size_t nb = bodies.size();
-  const double vmax2 = def.maxSpeed * def.maxSpeed;
+void World::Impl::guard(bool bodyFlagged) const {
   long bad = -1;
-  for (std::size_t b = 0; b < nb && bad < 0; ++b) {
-    if (!(bodies.v[b].squaredNorm() <= vmax2) || !bodies.x[b].allFinite() || !bodies.w[b].allFinite())
-      bad = static_cast<long>(b);
+  if (bodyFlagged) {
+    const double vmax2 = def.maxSpeed * def.maxSpeed;
+    for (std::size_t b = 0; b < bodies.size() && bad < 0; ++b)
+      if (!(bodies.v[b].squaredNorm() <= vmax2) || !bodies.x[b].allFinite() || !bodies.w[b].allFinite())
+        bad = static_cast<long>(b);
   }
   // The common case returns before anything is allocated.
   if (bad < 0 && std::max(worstPairOverlap, worstWallOverlap) <= def.maxOverlapFraction) return;

@@ -5,29 +5,16 @@
 #include <cmath>
 #include <cstdint>
 
+#include <omp.h>
+
 #include "world_impl.h"
 
 namespace dem {
-
-void World::Impl::updateNeighbours() {
-  const std::size_t n = spheres.size();
-  const double limit = 0.25 * skin * skin;  // (skin / 2)²
-  bool rebuild = !listValid;
-  if (!rebuild) {
-    int moved = 0;
-#pragma omp parallel for schedule(static) num_threads(threads()) reduction(max : moved) if (n >= def.parallelThreshold)
-    for (std::size_t s = 0; s < n; ++s)
-      if ((spheres.x[s] - spheres.xRef[s]).squaredNorm() > limit) moved = 1;
-    rebuild = moved != 0;
-  }
-  if (rebuild) buildList();
-}
 
 void World::Impl::buildList() {
   const std::size_t n = spheres.size();
   ++profile.listRebuilds;
   std::swap(pairs, oldPairs);
-  const std::size_t oldRows = oldPairs.rowStart.empty() ? 0 : oldPairs.rowStart.size() - 1;
   skin = def.skinFraction * maxRadius;
   // Grid over the bounding box; cell edge ≥ the largest cut-off 2 R_max + skin. A sparse cloud
   // (a few escaping spheres) coarsens the grid instead of allocating a huge one.
@@ -49,6 +36,12 @@ void World::Impl::buildList() {
       cell *= 1.5;
     }
   }
+  if (def.reorderEvery > 0 && (rebuildsSinceSort == 0 || rebuildsSinceSort >= def.reorderEvery)) {
+    reorderBodies(lo, cell);
+    rebuildsSinceSort = 0;
+  }
+  ++rebuildsSinceSort;
+  const std::size_t oldRows = oldPairs.rowStart.empty() ? 0 : oldPairs.rowStart.size() - 1;
   const long cells = dims[0] * dims[1] * dims[2];
   const double invCell = 1 / cell;
   sphereCell.resize(n);
@@ -90,47 +83,65 @@ void World::Impl::buildList() {
       }
   };
 
-  // Pass 1: row lengths. Pass 2: rows (sorted by j) and their history.
+  // One search pass: each thread collects the rows of a contiguous block of spheres into its
+  // own buffer (rows sorted by j), then, once the row offsets are known, copies them into the
+  // list and carries the history over. The list does not depend on the thread count.
   pairs.rowStart.assign(n + 1, 0);
-  const int nt = threads();
-#pragma omp parallel for schedule(dynamic, 256) num_threads(nt) if (n >= def.parallelThreshold)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t count = 0;
-    forEachPartner(i, [&count](std::uint32_t) { ++count; });
-    pairs.rowStart[i + 1] = count;
-  }
-  for (std::size_t i = 0; i < n; ++i) pairs.rowStart[i + 1] += pairs.rowStart[i];
-  const std::size_t total = pairs.rowStart[n];
-  pairs.j.resize(total);
-  pairs.history.resize(total);
-  pairs.force.resize(total);
-  pairs.torqueI.resize(total);
-  pairs.torqueJ.resize(total);
-  pairs.touching.resize(total);
-#pragma omp parallel for schedule(dynamic, 256) num_threads(nt) if (n >= def.parallelThreshold)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t* row = pairs.j.data() + pairs.rowStart[i];
-    std::uint32_t count = 0;
-    forEachPartner(i, [&](std::uint32_t j) { row[count++] = j; });
-    std::sort(row, row + count);
-    // Carry the history of pairs that were in the old list (both rows sorted: a merge).
-    std::uint32_t o = 0, oEnd = 0;
-    if (i < oldRows) {
-      o = oldPairs.rowStart[i];
-      oEnd = oldPairs.rowStart[i + 1];
+  const int nt = parallel() ? threads() : 1;
+  if (rowScratch.size() < static_cast<std::size_t>(nt)) rowScratch.resize(static_cast<std::size_t>(nt));
+#pragma omp parallel num_threads(nt)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t lo = n * t / team, hi = n * (t + 1) / team;
+    std::vector<std::uint32_t>& buffer = rowScratch[t];
+    buffer.clear();
+    for (std::size_t i = lo; i < hi; ++i) {
+      const std::size_t begin = buffer.size();
+      forEachPartner(i, [&buffer](std::uint32_t j) { buffer.push_back(j); });
+      std::sort(buffer.begin() + static_cast<std::ptrdiff_t>(begin), buffer.end());
+      pairs.rowStart[i + 1] = static_cast<std::uint32_t>(buffer.size() - begin);
     }
-    for (std::uint32_t k = 0; k < count; ++k) {
-      contact::History& h = pairs.history[pairs.rowStart[i] + k];
-      while (o < oEnd && oldPairs.j[o] < row[k]) ++o;
-      if (o < oEnd && oldPairs.j[o] == row[k]) {
-        h = oldPairs.history[o];
-        pairs.touching[pairs.rowStart[i] + k] = oldPairs.touching[o];
-      } else {
-        h = {};
-        pairs.touching[pairs.rowStart[i] + k] = 0;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) pairs.rowStart[i + 1] += pairs.rowStart[i];
+      const std::size_t total = pairs.rowStart[n];
+      pairs.j.resize(total);
+      pairs.history.resize(total);
+      pairs.rStar.resize(total);
+      pairs.mStar.resize(total);
+      pairs.force.resize(total);
+      pairs.torqueI.resize(total);
+      pairs.torqueJ.resize(total);
+      pairs.touching.resize(total);
+    }
+    if (hi > lo) std::copy(buffer.begin(), buffer.end(), pairs.j.begin() + pairs.rowStart[lo]);
+    for (std::size_t i = lo; i < hi; ++i) {
+      // Carry the history of pairs that were in the old list (both rows sorted: a merge).
+      std::uint32_t o = 0, oEnd = 0;
+      if (i < oldRows) {
+        o = oldPairs.rowStart[i];
+        oEnd = oldPairs.rowStart[i + 1];
+      }
+      for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p) {
+        const std::uint32_t j = pairs.j[p];
+        const double ri = spheres.r[i], rj = spheres.r[j];
+        const double mi = bodies.mass[spheres.body[i]], mj = bodies.mass[spheres.body[j]];
+        pairs.rStar[p] = ri * rj / (ri + rj);
+        pairs.mStar[p] = mi * mj / (mi + mj);
+        while (o < oEnd && oldPairs.j[o] < j) ++o;
+        if (o < oEnd && oldPairs.j[o] == j && oldPairs.touching[o]) {
+          pairs.history[p] = oldPairs.history[o];
+          pairs.touching[p] = 1;
+        } else {
+          pairs.history[p] = {};
+          pairs.touching[p] = 0;
+        }
       }
     }
   }
+  const std::size_t total = pairs.rowStart[n];
   // Transpose: for each sphere, the pairs in which it is j, in pair order.
   pairs.colStart.assign(n + 1, 0);
   for (std::size_t p = 0; p < total; ++p) ++pairs.colStart[pairs.j[p] + 1];
@@ -140,6 +151,7 @@ void World::Impl::buildList() {
   for (std::size_t p = 0; p < total; ++p) pairs.colPair[rowCount[pairs.j[p]]++] = static_cast<std::uint32_t>(p);
   std::copy(spheres.x.begin(), spheres.x.end(), spheres.xRef.begin());
   listValid = true;
+  partitionBodies(parallel() ? static_cast<std::size_t>(threads()) : 1);
 }
 
 }  // namespace dem

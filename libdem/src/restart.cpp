@@ -15,7 +15,7 @@ namespace dem {
 
 namespace {
 
-constexpr char kMagic[16] = "REPOSE-DEM-RST1";
+constexpr char kMagic[16] = "REPOSE-DEM-RST2";
 
 // Raw bytes of plain value types (doubles, Eigen fixed-size vectors, small structs of them): the
 // file is for resuming on the same build and machine, not for exchange.
@@ -42,6 +42,10 @@ struct Reader {
   const std::string& path;
   void check() const {
     if (!in) throw std::runtime_error("restart file " + path + ": truncated or unreadable");
+  }
+  template <typename T>
+  void pod(T& v) {
+    v = pod<T>();
   }
   template <typename T>
   T pod() {
@@ -78,6 +82,7 @@ void writeDef(Writer& w, const WorldDef& d) {
   w.pod(d.skinFraction);
   w.pod(d.threads);
   w.pod(d.parallelThreshold);
+  w.pod(d.reorderEvery);
   w.pod(d.maxOverlapFraction);
   w.pod(d.maxSpeed);
 }
@@ -95,6 +100,7 @@ WorldDef readDef(Reader& r) {
   d.skinFraction = r.pod<double>();
   d.threads = r.pod<int>();
   d.parallelThreshold = r.pod<std::size_t>();
+  d.reorderEvery = r.pod<int>();
   d.maxOverlapFraction = r.pod<double>();
   d.maxSpeed = r.pod<double>();
   return d;
@@ -106,10 +112,12 @@ void dynamicState(Io& io, S& w) {
   io.vec(w.bodies.x), io.vec(w.bodies.v), io.vec(w.bodies.L), io.vec(w.bodies.w);
   io.vec(w.bodies.f), io.vec(w.bodies.t), io.vec(w.bodies.q), io.vec(w.bodies.rot);
   io.vec(w.spheres.x), io.vec(w.spheres.xRef), io.vec(w.spheres.wallF), io.vec(w.spheres.wallT);
-  io.vec(w.pairs.rowStart), io.vec(w.pairs.j), io.vec(w.pairs.history), io.vec(w.pairs.force);
+  io.vec(w.pairs.rowStart), io.vec(w.pairs.j), io.vec(w.pairs.history), io.vec(w.pairs.rStar), io.vec(w.pairs.mStar),
+      io.vec(w.pairs.force);
   io.vec(w.pairs.torqueI), io.vec(w.pairs.torqueJ), io.vec(w.pairs.touching);
   io.vec(w.pairs.colStart), io.vec(w.pairs.colPair);
-  io.vec(w.wallHistory);
+  io.vec(w.wallHistory), io.vec(w.wallTouching);
+  io.vec(w.bodyId), io.vec(w.bodySlot), io.vec(w.sphereId), io.vec(w.sphereSlot), io.pod(w.rebuildsSinceSort);
 }
 
 }  // namespace
@@ -191,7 +199,7 @@ World World::loadRestart(const std::string& path) {
   s.worstWallOverlap = r.pod<double>();
   if (s.listValid && s.pairs.rowStart.size() != ns + 1)
     throw std::runtime_error("restart file " + path + ": the contact list does not match the spheres");
-  if (s.wallHistory.size() != ns * s.walls.size())
+  if (s.wallHistory.size() != ns * s.walls.size() || s.wallTouching.size() != s.wallHistory.size())
     throw std::runtime_error("restart file " + path + ": wall history does not match the walls");
   // Old list buffers are scratch: the carried history lives in `pairs`.
   return world;

@@ -1,5 +1,6 @@
 #include "repose/dem/world.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -30,6 +31,7 @@ World::World(const WorldDef& def) : impl_(std::make_unique<Impl>()) {
   if (!(def.maxOverlapFraction > 0)) fail("maxOverlapFraction must be > 0");
   if (!(def.maxSpeed > 0)) fail("maxSpeed must be > 0 m/s");
   if (def.threads < 0) fail("threads must be >= 0");
+  if (def.reorderEvery < 0) fail("reorderEvery must be >= 0, got " + std::to_string(def.reorderEvery));
   requireFinite(def.gravity, "WorldDef: gravity");
   impl_->def = def;
   impl_->model = contact::parseModel(def.contact);
@@ -109,14 +111,19 @@ std::size_t World::addClump(ClumpTypeId type, const ClumpInit& init) {
   b.firstSphere.push_back(static_cast<std::uint32_t>(w.spheres.size()));
   b.sphereCount.push_back(static_cast<std::uint32_t>(t.offsets.size()));
   b.isotropic.push_back(t.isotropic ? 1 : 0);
+  w.bodyId.push_back(static_cast<std::uint32_t>(b.size() - 1));  // appended: id and slot agree
+  w.bodySlot.push_back(static_cast<std::uint32_t>(b.size() - 1));
   Spheres& s = w.spheres;
   for (std::size_t k = 0; k < t.offsets.size(); ++k) {
     s.offset.push_back(t.offsets[k]);
     s.x.push_back(b.x.back() + rot * t.offsets[k]);
     s.r.push_back(t.shape.radii[k]);
+    s.invR.push_back(1 / t.shape.radii[k]);
     s.body.push_back(static_cast<std::uint32_t>(b.size() - 1));
     s.material.push_back(t.material);
     s.xRef.push_back(s.x.back());
+    w.sphereId.push_back(static_cast<std::uint32_t>(s.size() - 1));
+    w.sphereSlot.push_back(static_cast<std::uint32_t>(s.size() - 1));
     s.wallF.push_back(Eigen::Vector3d::Zero());
     s.wallT.push_back(Eigen::Vector3d::Zero());
     w.maxRadius = std::max(w.maxRadius, t.shape.radii[k]);
@@ -189,12 +196,16 @@ void World::setWallVelocity(WallId wall, const Eigen::Vector3d& velocity) {
 void World::setBodyVelocity(std::size_t body, const Eigen::Vector3d& velocity, const Eigen::Vector3d& angularVelocity) {
   Impl& w = *impl_;
   if (body >= bodyCount()) throw std::invalid_argument("setBodyVelocity: unknown body " + std::to_string(body));
+  body = w.slotOfBody(body);
   requireFinite(velocity, "setBodyVelocity: velocity");
   requireFinite(angularVelocity, "setBodyVelocity: angular velocity");
   Bodies& b = w.bodies;
   b.v[body] = velocity;
   b.w[body] = angularVelocity;
-  b.L[body] = b.rot[body] * (b.rot[body].transpose() * angularVelocity).cwiseQuotient(b.invInertia[body]);
+  b.L[body] = b.isotropic[body]
+                  ? Eigen::Vector3d(angularVelocity / b.invInertia[body][0])
+                  : Eigen::Vector3d(b.rot[body] *
+                                    (b.rot[body].transpose() * angularVelocity).cwiseQuotient(b.invInertia[body]));
 }
 
 void World::setThreads(int threads) {
@@ -208,27 +219,21 @@ void World::step() {
   Impl& w = *impl_;
   w.ensureReady();
   using clock = std::chrono::steady_clock;
-  auto t0 = clock::now();
-  w.kickDrift();
-  w.placeSpheres();
-  auto t1 = clock::now();
-  w.updateNeighbours();
-  auto t2 = clock::now();
-  w.pairForces();
-  w.wallForces();
-  auto t3 = clock::now();
-  w.gather();
-  auto t4 = clock::now();
-  w.kick();
+  const auto t0 = clock::now();
+  const bool stale = w.driftAndPlace();
+  const auto t1 = clock::now();
+  if (stale) w.buildList();
+  const auto t2 = clock::now();
+  const bool flagged = w.computeForces(true);
   w.time += w.dt;
   ++w.steps;
-  w.guard();
-  auto t5 = clock::now();
+  w.guard(flagged);
+  const auto t3 = clock::now();
   auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
-  w.profile.integrate += sec(t0, t1) + sec(t4, t5);
+  w.profile.integrate += sec(t0, t1);
   w.profile.neighbours += sec(t1, t2);
-  w.profile.contacts += sec(t2, t3);
-  w.profile.gather += sec(t3, t4);
+  w.profile.contacts += sec(t2, w.lastContactsDone);
+  w.profile.gather += sec(w.lastContactsDone, t3);
   ++w.profile.steps;
 }
 
@@ -294,46 +299,46 @@ const MassProperties& World::clumpTypeMassProperties(ClumpTypeId type) const {
 }
 
 ClumpTypeId World::bodyType(std::size_t body) const {
-  return impl_->bodies.type.at(body);
+  return impl_->bodies.type[impl_->slotOfBody(body)];
 }
 Eigen::Vector3d World::bodyCentreOfMass(std::size_t body) const {
-  return impl_->bodies.x.at(body);
+  return impl_->bodies.x[impl_->slotOfBody(body)];
 }
 Pose World::bodyPose(std::size_t body) const {
   const Impl& w = *impl_;
-  const ClumpType& t = w.types[w.bodies.type.at(body)];
+  body = w.slotOfBody(body);
+  const ClumpType& t = w.types[w.bodies.type[body]];
   Pose p;
   p.orientation = (w.bodies.q[body] * t.principal.conjugate()).normalized();
   p.position = w.bodies.x[body] - p.orientation * t.mass.centreOfMass;
   return p;
 }
 Eigen::Vector3d World::bodyVelocity(std::size_t body) const {
-  return impl_->bodies.v.at(body);
+  return impl_->bodies.v[impl_->slotOfBody(body)];
 }
 Eigen::Vector3d World::bodyAngularVelocity(std::size_t body) const {
-  return impl_->bodies.w.at(body);
+  return impl_->bodies.w[impl_->slotOfBody(body)];
 }
 Eigen::Vector3d World::bodyAngularMomentum(std::size_t body) const {
-  return impl_->bodies.L.at(body);
+  return impl_->bodies.L[impl_->slotOfBody(body)];
 }
 Eigen::Vector3d World::bodyForce(std::size_t body) const {
-  return impl_->bodies.f.at(body);
+  return impl_->bodies.f[impl_->slotOfBody(body)];
 }
 double World::bodyMass(std::size_t body) const {
-  return impl_->bodies.mass.at(body);
+  return impl_->bodies.mass[impl_->slotOfBody(body)];
 }
 Eigen::Vector3d World::spherePosition(std::size_t sphere) const {
-  return impl_->spheres.x.at(sphere);
+  return impl_->spheres.x[impl_->slotOfSphere(sphere)];
 }
 double World::sphereRadius(std::size_t sphere) const {
-  return impl_->spheres.r.at(sphere);
+  return impl_->spheres.r[impl_->slotOfSphere(sphere)];
 }
 std::size_t World::sphereBody(std::size_t sphere) const {
-  return impl_->spheres.body.at(sphere);
+  return impl_->bodyId[impl_->spheres.body[impl_->slotOfSphere(sphere)]];
 }
 Eigen::Vector3d World::sphereVelocity(std::size_t sphere) const {
-  (void)impl_->spheres.x.at(sphere);
-  return impl_->sphereVelocity(sphere);
+  return impl_->sphereVelocity(impl_->slotOfSphere(sphere));
 }
 
 World::WallKind World::wallKind(WallId wall) const {
@@ -381,8 +386,9 @@ std::vector<std::pair<std::size_t, std::size_t>> World::contactPairs() const {
     for (std::uint32_t p = w.pairs.rowStart[i]; p < w.pairs.rowStart[i + 1]; ++p) {
       const std::size_t j = w.pairs.j[p];
       const double d = (w.spheres.x[j] - w.spheres.x[i]).norm();
-      if (d < w.spheres.r[i] + w.spheres.r[j]) out.emplace_back(i, j);
+      if (d < w.spheres.r[i] + w.spheres.r[j]) out.emplace_back(std::minmax<std::size_t>(w.sphereId[i], w.sphereId[j]));
     }
+  std::sort(out.begin(), out.end());
   return out;
 }
 
@@ -419,6 +425,16 @@ void World::resetProfile() {
 
 // --- Impl helpers -----------------------------------------------------------------------
 
+std::size_t World::Impl::slotOfBody(std::size_t body) const {
+  if (body >= bodySlot.size()) throw std::out_of_range("dem::World: no body " + std::to_string(body));
+  return bodySlot[body];
+}
+
+std::size_t World::Impl::slotOfSphere(std::size_t sphere) const {
+  if (sphere >= sphereSlot.size()) throw std::out_of_range("dem::World: no sphere " + std::to_string(sphere));
+  return sphereSlot[sphere];
+}
+
 int World::Impl::threads() const {
   return def.threads > 0 ? def.threads : omp_get_max_threads();
 }
@@ -447,24 +463,29 @@ void World::Impl::resizeWallHistory() {
   // re-lays the rows out, keeping the history of the old walls.
   if (walls.size() == wallStride) {
     wallHistory.resize(spheres.size() * walls.size());
+    wallTouching.resize(spheres.size() * walls.size(), 0);
     return;
   }
   std::vector<contact::History> next(spheres.size() * walls.size());
+  std::vector<std::uint8_t> nextTouching(next.size(), 0);
   const std::size_t oldSpheres = wallStride ? wallHistory.size() / wallStride : 0;
   for (std::size_t s = 0; s < oldSpheres; ++s)
-    for (std::size_t k = 0; k < wallStride; ++k) next[s * walls.size() + k] = wallHistory[s * wallStride + k];
+    for (std::size_t k = 0; k < wallStride; ++k) {
+      next[s * walls.size() + k] = wallHistory[s * wallStride + k];
+      nextTouching[s * walls.size() + k] = wallTouching[s * wallStride + k];
+    }
   wallHistory = std::move(next);
+  wallTouching = std::move(nextTouching);
   wallStride = walls.size();
 }
 
 void World::Impl::ensureReady() {
   freezeTimeStep();
+  invDt = 1 / dt;
   skin = def.skinFraction * maxRadius;
   if (!listValid) buildList();
   if (!forcesValid) {
-    pairForces();
-    wallForces();
-    gather();
+    computeForces(false);
     forcesValid = true;
   }
 }

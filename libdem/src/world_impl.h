@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
@@ -37,7 +38,7 @@ struct Wall {
 struct Bodies {
   std::vector<Eigen::Vector3d> x, v, L, w, f, t;  ///< COM, velocity, angular momentum, ω, force, torque
   std::vector<Eigen::Quaterniond> q;              ///< principal frame → world
-  std::vector<Eigen::Matrix3d> rot;               ///< rotation matrix of q
+  std::vector<Eigen::Matrix3d> rot;               ///< rotation matrix of q; not kept for isotropic bodies
   std::vector<double> invMass, mass;
   std::vector<Eigen::Vector3d> invInertia;  ///< 1 / principal moments
   std::vector<double> minInertia;           ///< smallest principal moment
@@ -50,7 +51,7 @@ struct Bodies {
 struct Spheres {
   std::vector<Eigen::Vector3d> x;       ///< world centre
   std::vector<Eigen::Vector3d> offset;  ///< centre relative to body COM, principal frame
-  std::vector<double> r;
+  std::vector<double> r, invR;          ///< radius and its reciprocal
   std::vector<std::uint32_t> body;
   std::vector<MaterialId> material;
   std::vector<Eigen::Vector3d> xRef;          ///< position at the last list build
@@ -64,6 +65,7 @@ struct PairList {
   std::vector<std::uint32_t> rowStart;  ///< per sphere i, into j / history (size spheres + 1)
   std::vector<std::uint32_t> j;
   std::vector<contact::History> history;
+  std::vector<double> rStar, mStar;                      ///< reduced radius and mass of the pair
   std::vector<Eigen::Vector3d> force, torqueI, torqueJ;  ///< on i, on body(i), on body(j)
   std::vector<std::uint8_t> touching;
   std::vector<std::uint32_t> colStart, colPair;  ///< transpose: pairs where a sphere is j
@@ -80,9 +82,15 @@ struct World::Impl {
   Spheres spheres;
   PairList pairs, oldPairs;
   std::vector<contact::History> wallHistory;                               ///< spheres × walls, row-major by sphere
+  std::vector<std::uint8_t> wallTouching;                                  ///< same layout: the contact is active
   std::size_t wallStride = 0;                                              ///< walls in the wallHistory layout
   std::vector<std::uint32_t> cellStart, cellSphere, sphereCell, rowCount;  // neighbour search scratch
-  double dt = 0, time = 0;
+  std::vector<std::vector<std::uint32_t>> rowScratch;                      // per-thread rows of the list build
+  // Public numbering (order added) against storage slots, changed by the spatial re-sort.
+  std::vector<std::uint32_t> bodyId, bodySlot, sphereId, sphereSlot;  ///< slot → id, id → slot
+  std::int64_t rebuildsSinceSort = 0;
+  std::vector<std::uint32_t> blocks;  ///< body blocks of the threads: [blocks[k], blocks[k+1])
+  double dt = 0, invDt = 0, time = 0;
   std::int64_t steps = 0;
   bool forcesValid = false;  ///< forces of the current state computed (false only before the first step)
   bool listValid = false;
@@ -90,20 +98,50 @@ struct World::Impl {
   double worstPairOverlap = 0, worstWallOverlap = 0;  ///< max overlap / radius in the last force pass
   Profile profile;
 
+  std::chrono::steady_clock::time_point lastContactsDone;  ///< end of the contact pass (profile)
+
   int threads() const;
+  /// Loops run on several threads: more than one requested and enough spheres to pay for it.
+  bool parallel() const { return threads() > 1 && spheres.size() >= def.parallelThreshold; }
   void freezeTimeStep();
-  void ensureReady();       // time step, list and initial forces
-  void placeSpheres();      // sphere world positions from body pose
-  void updateNeighbours();  // rebuild the list when a sphere moved more than skin / 2
-  void buildList();
-  void computeForces();  // pair and wall contacts, then gather per body
-  void pairForces();
-  void wallForces();
-  void gather();
-  void kickDrift();    // first half kick, drift, rotation
-  void kick();         // second half kick
-  void guard() const;  // instability check
+  void ensureReady();    // time step, list and initial forces
+  bool driftAndPlace();  // first half kick, drift, rotation, sphere positions; true: list is stale
+  void buildList();      // cell grid and Verlet list, history carried over
+  /// Puts bodies and spheres in Morton order of their cells (lo, cell: the grid) and renumbers
+  /// the old list in oldPairs; false if the order was already right.
+  bool reorderBodies(const Eigen::Vector3d& lo, double cell);
+  std::size_t slotOfBody(std::size_t body) const;      // throws std::out_of_range
+  std::size_t slotOfSphere(std::size_t sphere) const;  // throws std::out_of_range
+  /// Contact pass and gather per body, then (kick) the second half kick; true: a body went
+  /// non-finite or too fast.
+  bool computeForces(bool kick);
+  // Contacts of one sphere with the walls / with the partners of its list row; each returns
+  // the largest overlap / radius it saw. Inlined into the contact pass.
+  // Counts the contacts it computed into `touching`.
+  [[gnu::always_inline]] inline double wallContacts(std::size_t sphere, std::int64_t& touching);
+  [[gnu::always_inline]] inline double pairContacts(std::size_t sphere, std::int64_t& touching);
+  Eigen::Vector3d gatherBody(std::size_t body);
+  /// Body blocks for `parts` threads (recomputed when the bodies or the thread count changed).
+  const std::vector<std::uint32_t>& bodyBlocks(std::size_t parts);
+  void partitionBodies(std::size_t parts);
+  /// First sphere of body b; the sphere count for b = bodies.size().
+  std::size_t sphereBegin(std::size_t b) const { return b < bodies.size() ? bodies.firstSphere[b] : spheres.size(); }
+  void guard(bool bodyFlagged) const;  // instability check; throws with the reason
   void resizeWallHistory();
+  void halfKick(std::size_t b, double h) {
+    bodies.v[b] += (0.5 * h * bodies.invMass[b]) * bodies.f[b];
+    bodies.L[b] += (0.5 * h) * bodies.t[b];
+  }
+  /// ω from L and the orientation (an isotropic body needs no rotation matrix).
+  void updateSpin(std::size_t b) {
+    const Eigen::Vector3d& invI = bodies.invInertia[b];
+    if (bodies.isotropic[b]) {
+      bodies.w[b] = bodies.L[b] * invI[0];
+      return;
+    }
+    const Eigen::Matrix3d& rot = bodies.rot[b];
+    bodies.w[b] = rot * (rot.transpose() * bodies.L[b]).cwiseProduct(invI);
+  }
   Eigen::Vector3d sphereVelocity(std::size_t s) const {
     const std::uint32_t b = spheres.body[s];
     return bodies.v[b] + bodies.w[b].cross(spheres.x[s] - bodies.x[b]);

@@ -33,7 +33,7 @@ inline Eigen::Vector3d mindlinForce(Eigen::Vector3d& spring, const Eigen::Vector
   const double f2 = f.squaredNorm();
   if (f2 > limit * limit) {
     f *= limit / std::sqrt(f2);
-    spring = stiffness > 0 ? Eigen::Vector3d(-f / stiffness) : Eigen::Vector3d::Zero();
+    spring = stiffness > 0 ? Eigen::Vector3d(f * (-1 / stiffness)) : Eigen::Vector3d::Zero();
   }
   return f;
 }

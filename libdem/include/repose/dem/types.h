@@ -46,7 +46,8 @@ struct WorldDef {
   ContactModelDef contact;        ///< Contact sub-models.
   double skinFraction = 0.25;     ///< Verlet skin as a fraction of the largest sphere radius, > 0.
   int threads = 0;                ///< OpenMP threads; 0: the OpenMP default.
-  std::size_t parallelThreshold = 2048;  ///< Loops over fewer items run on one thread (same results).
+  std::size_t parallelThreshold = 1024;  ///< Worlds with fewer spheres run on one thread (same results).
+  int reorderEvery = 8;  ///< Spatial re-sort of the bodies in memory every N list rebuilds (0: never), > = 0.
   double maxOverlapFraction = 0.25;      ///< Guard: overlap / smaller radius beyond this stops the run.
   double maxSpeed = 100;                 ///< Guard: a body faster than this [m/s] stops the run.
 };
@@ -106,6 +107,9 @@ struct Profile {
   double gather = 0;              ///< Fixed-order sum of contact forces per body.
   std::int64_t steps = 0;         ///< Steps profiled.
   std::int64_t listRebuilds = 0;  ///< Verlet list rebuilds.
+  std::int64_t pairsListed = 0;   ///< Verlet-list pairs tested, summed over the steps.
+  std::int64_t pairContacts = 0;  ///< Sphere–sphere contacts computed, summed over the steps.
+  std::int64_t wallContacts = 0;  ///< Sphere–wall contacts computed, summed over the steps.
   double total() const { return integrate + neighbours + contacts + gather; }
 };
 

@@ -100,7 +100,7 @@ class World {
   double kineticEnergy() const;             ///< Translational + rotational [J].
   Eigen::Vector3d linearMomentum() const;   ///< [kg m/s]
   Eigen::Vector3d angularMomentum() const;  ///< About the world origin [kg m²/s].
-  /// Sphere pairs (i < j) in contact now (overlap > 0), in list order.
+  /// Sphere pairs (i < j) in contact now (overlap > 0), sorted.
   std::vector<std::pair<std::size_t, std::size_t>> contactPairs() const;
   std::size_t contactCount() const;  ///< Sphere–sphere contacts in the last step.
   /// 64-bit FNV-1a hash of the dynamic state (positions, velocities, orientations, angular

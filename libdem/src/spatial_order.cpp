@@ -1,0 +1,147 @@
+// Spatial re-sort of the bodies. A particle factory adds bodies in an order unrelated to space
+// and a flow mixes them, so the partners in a list row and the bodies a gather reads lie all
+// over memory; every few list rebuilds the bodies (and their spheres) are put back in Morton
+// order of their cell, so that neighbours in space are neighbours in memory. The public API keeps
+// numbering bodies and spheres in the order they were added (bodyId / bodySlot, sphereId /
+// sphereSlot). The sort is serial and deterministic, so results still do not depend on the
+// number of threads.
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+#include <tuple>
+
+#include "world_impl.h"
+
+namespace dem {
+
+namespace {
+
+// Spreads the low 21 bits of v to every third bit (Morton / Z-order interleaving).
+std::uint64_t spreadBits(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffull;
+  v = (v | v << 16) & 0x1f0000ff0000ffull;
+  v = (v | v << 8) & 0x100f00f00f00f00full;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+  v = (v | v << 2) & 0x1249249249249249ull;
+  return v;
+}
+
+template <typename T>
+void permute(std::vector<T>& v, const std::vector<std::uint32_t>& from, std::vector<T>& scratch) {
+  scratch.resize(from.size());
+  for (std::size_t k = 0; k < from.size(); ++k) scratch[k] = v[from[k]];
+  v.swap(scratch);
+}
+
+template <typename T>
+void permute(std::vector<T>& v, const std::vector<std::uint32_t>& from) {
+  std::vector<T> scratch;
+  permute(v, from, scratch);
+}
+
+}  // namespace
+
+bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell) {
+  const std::size_t nb = bodies.size(), ns = spheres.size();
+  if (nb < 2) return false;
+  // New order: by Morton code of the body's cell, ties by the current slot (stable).
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(nb);
+  const double invCell = 1 / cell;
+  for (std::size_t b = 0; b < nb; ++b) {
+    const Eigen::Vector3d c = ((bodies.x[b] - lo) * invCell).cwiseMax(0.0);
+    auto axis = [&c](int a) { return spreadBits(static_cast<std::uint64_t>(std::min(c[a], 2097151.0))); };
+    keyed[b] = {axis(0) | axis(1) << 1 | axis(2) << 2, static_cast<std::uint32_t>(b)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> bodyFrom(nb);  // new slot → old slot
+  bool identity = true;
+  for (std::size_t k = 0; k < nb; ++k) {
+    bodyFrom[k] = keyed[k].second;
+    identity = identity && bodyFrom[k] == k;
+  }
+  if (identity) return false;
+  std::vector<std::uint32_t> bodyTo(nb);  // old slot → new slot
+  for (std::size_t k = 0; k < nb; ++k) bodyTo[bodyFrom[k]] = static_cast<std::uint32_t>(k);
+
+  // Spheres follow their bodies, keeping their order within a body.
+  std::vector<std::uint32_t> sphereFrom;
+  sphereFrom.reserve(ns);
+  for (std::uint32_t ob : bodyFrom)
+    for (std::uint32_t s = 0; s < bodies.sphereCount[ob]; ++s) sphereFrom.push_back(bodies.firstSphere[ob] + s);
+  std::vector<std::uint32_t> sphereTo(ns);
+  for (std::size_t k = 0; k < ns; ++k) sphereTo[sphereFrom[k]] = static_cast<std::uint32_t>(k);
+
+  std::vector<Eigen::Vector3d> v3;
+  for (auto* a : {&bodies.x, &bodies.v, &bodies.L, &bodies.w, &bodies.f, &bodies.t, &bodies.invInertia})
+    permute(*a, bodyFrom, v3);
+  permute(bodies.q, bodyFrom);
+  permute(bodies.rot, bodyFrom);
+  std::vector<double> d;
+  for (auto* a : {&bodies.invMass, &bodies.mass, &bodies.minInertia}) permute(*a, bodyFrom, d);
+  std::vector<std::uint32_t> u;
+  for (auto* a : {&bodies.type, &bodies.sphereCount, &bodyId}) permute(*a, bodyFrom, u);
+  permute(bodies.isotropic, bodyFrom);
+  for (std::uint32_t b = 0, first = 0; b < nb; ++b) {
+    bodies.firstSphere[b] = first;
+    first += bodies.sphereCount[b];
+  }
+  for (std::size_t k = 0; k < nb; ++k) bodySlot[bodyId[k]] = static_cast<std::uint32_t>(k);
+
+  for (auto* a : {&spheres.x, &spheres.offset, &spheres.xRef, &spheres.wallF, &spheres.wallT})
+    permute(*a, sphereFrom, v3);
+  for (auto* a : {&spheres.r, &spheres.invR}) permute(*a, sphereFrom, d);
+  for (auto* a : {&spheres.body, &sphereId}) permute(*a, sphereFrom, u);
+  for (std::uint32_t& b : spheres.body) b = bodyTo[b];
+  permute(spheres.material, sphereFrom);
+  for (std::size_t k = 0; k < ns; ++k) sphereSlot[sphereId[k]] = static_cast<std::uint32_t>(k);
+
+  // Wall history rows move with their spheres.
+  if (wallStride > 0) {
+    std::vector<contact::History> h(wallHistory.size());
+    std::vector<std::uint8_t> t(wallTouching.size());
+    for (std::size_t k = 0; k < ns; ++k)
+      for (std::size_t w = 0; w < wallStride; ++w) {
+        h[k * wallStride + w] = wallHistory[sphereFrom[k] * wallStride + w];
+        t[k * wallStride + w] = wallTouching[sphereFrom[k] * wallStride + w];
+      }
+    wallHistory.swap(h);
+    wallTouching.swap(t);
+  }
+
+  // The previous list (in oldPairs) is renumbered so that its history carries over: only
+  // touching pairs have any. A pair whose ends swap order (i' > j') sees its relative
+  // displacement and rolling spring from the other side: both change sign.
+  if (!oldPairs.rowStart.empty()) {
+    std::vector<std::tuple<std::uint32_t, std::uint32_t, contact::History>> kept;
+    const std::size_t rows = oldPairs.rowStart.size() - 1;
+    for (std::size_t i = 0; i < rows; ++i)
+      for (std::uint32_t p = oldPairs.rowStart[i]; p < oldPairs.rowStart[i + 1]; ++p) {
+        if (!oldPairs.touching[p]) continue;
+        std::uint32_t a = sphereTo[i], b = sphereTo[oldPairs.j[p]];
+        contact::History h = oldPairs.history[p];
+        if (a > b) {
+          std::swap(a, b);
+          h.spring = -h.spring;
+          h.rollingSpring = -h.rollingSpring;
+        }
+        kept.emplace_back(a, b, h);
+      }
+    std::sort(kept.begin(), kept.end(), [](const auto& x, const auto& y) {
+      return std::tie(std::get<0>(x), std::get<1>(x)) < std::tie(std::get<0>(y), std::get<1>(y));
+    });
+    oldPairs.rowStart.assign(ns + 1, 0);
+    oldPairs.j.resize(kept.size());
+    oldPairs.history.resize(kept.size());
+    oldPairs.touching.assign(kept.size(), 1);
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      ++oldPairs.rowStart[std::get<0>(kept[k]) + 1];
+      oldPairs.j[k] = std::get<1>(kept[k]);
+      oldPairs.history[k] = std::get<2>(kept[k]);
+    }
+    for (std::size_t i = 0; i < ns; ++i) oldPairs.rowStart[i + 1] += oldPairs.rowStart[i];
+  }
+  return true;
+}
+
+}  // namespace dem
