@@ -73,14 +73,15 @@ double World::Impl::pairContacts(std::size_t i, std::int64_t& touching) {
         contact::contactForce(m, materials.pair(mi, spheres.material[j]), c, pairs.history[p], step);
     pairs.touching[p] = 1;
     ++touching;
-    pairs.force[p] = r.force;
+    PairList::Result& out = pairs.result[p];
+    out.force = r.force;
     if (spheresOnly) {
       const Eigen::Vector3d nf = c.n.cross(r.force);
-      pairs.torqueI[p] = ai * nf + r.rollingI;
-      pairs.torqueJ[p] = aj * nf + r.rollingJ;
+      out.torqueI = ai * nf + r.rollingI;
+      out.torqueJ = aj * nf + r.rollingJ;
     } else {
-      pairs.torqueI[p] = armI.cross(r.force) + r.rollingI;
-      pairs.torqueJ[p] = armJ.cross(-r.force) + r.rollingJ;
+      out.torqueI = armI.cross(r.force) + r.rollingI;
+      out.torqueJ = armJ.cross(-r.force) + r.rollingJ;
     }
   }
   return worst;
@@ -149,8 +150,14 @@ double World::Impl::wallContacts(std::size_t s, std::int64_t& touching) {
     fSum += r.force;
     tSum += arm.cross(r.force) + r.rollingI;
   }
-  spheres.wallF[s] = fSum;
-  spheres.wallT[s] = tSum;
+  // The sums are stored only for a sphere touching a wall: most touch none, and two vectors
+  // per sphere and step are memory traffic the gather would then read back.
+  const bool any = worst > 0;
+  if (any) {
+    spheres.wallF[s] = fSum;
+    spheres.wallT[s] = tSum;
+  }
+  spheres.onWall[s] = any;
   return worst;
 }
 
@@ -160,17 +167,19 @@ Eigen::Vector3d World::Impl::gatherBody(std::size_t b) {
   for (std::uint32_t s = s0; s < s1; ++s) {
     for (std::uint32_t p = pairs.rowStart[s]; p < pairs.rowStart[s + 1]; ++p) {
       if (!pairs.touching[p]) continue;
-      f += pairs.force[p];
-      t += pairs.torqueI[p];
+      f += pairs.result[p].force;
+      t += pairs.result[p].torqueI;
     }
     for (std::uint32_t k = pairs.colStart[s]; k < pairs.colStart[s + 1]; ++k) {
       const std::uint32_t p = pairs.colPair[k];
       if (!pairs.touching[p]) continue;
-      f -= pairs.force[p];
-      t += pairs.torqueJ[p];
+      f -= pairs.result[p].force;
+      t += pairs.result[p].torqueJ;
     }
-    f += spheres.wallF[s];
-    t += spheres.wallT[s];
+    if (spheres.onWall[s]) {
+      f += spheres.wallF[s];
+      t += spheres.wallT[s];
+    }
   }
   bodies.f[b] = f;
   bodies.t[b] = t;

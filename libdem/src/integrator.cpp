@@ -39,6 +39,7 @@ bool World::Impl::driftAndPlace() {
   const std::size_t nb = bodies.size();
   const double h = dt;
   const double limit = 0.25 * skin * skin;  // (skin / 2)²: a sphere moved that far needs a new list
+  const bool renormalise = (steps & 255) == 0;
   const std::size_t parts = parallel() ? static_cast<std::size_t>(threads()) : 1;
   const std::vector<std::uint32_t>& blocks = bodyBlocks(parts);
   std::vector<std::uint8_t> moved(parts, 0);  // per block: a sphere left its skin
@@ -61,7 +62,9 @@ bool World::Impl::driftAndPlace() {
       r.w() = cs.cos;
       r.vec() = cs.sinc * halfAngle;
       q = r * q;
-      q.normalize();
+      // r is a unit quaternion to rounding: renormalising every 256 steps keeps |q| − 1 at
+      // rounding level and takes a square root and a division out of this path.
+      if (renormalise) q.normalize();
       bodies.q[b] = q;
       bodies.w[b] = w;
       spheres.x[s0] = x;

@@ -111,9 +111,7 @@ void World::Impl::buildList() {
       pairs.history.resize(total);
       pairs.rStar.resize(total);
       pairs.mStar.resize(total);
-      pairs.force.resize(total);
-      pairs.torqueI.resize(total);
-      pairs.torqueJ.resize(total);
+      pairs.result.resize(total);
       pairs.touching.resize(total);
     }
     if (hi > lo) std::copy(buffer.begin(), buffer.end(), pairs.j.begin() + pairs.rowStart[lo]);

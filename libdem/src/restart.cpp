@@ -111,10 +111,11 @@ void dynamicState(Io& io, S& w) {
   // Same order for writing and reading.
   io.vec(w.bodies.x), io.vec(w.bodies.v), io.vec(w.bodies.L), io.vec(w.bodies.w);
   io.vec(w.bodies.f), io.vec(w.bodies.t), io.vec(w.bodies.q), io.vec(w.bodies.rot);
-  io.vec(w.spheres.x), io.vec(w.spheres.xRef), io.vec(w.spheres.wallF), io.vec(w.spheres.wallT);
+  io.vec(w.spheres.x), io.vec(w.spheres.xRef), io.vec(w.spheres.wallF), io.vec(w.spheres.wallT),
+      io.vec(w.spheres.onWall);
   io.vec(w.pairs.rowStart), io.vec(w.pairs.j), io.vec(w.pairs.history), io.vec(w.pairs.rStar), io.vec(w.pairs.mStar),
-      io.vec(w.pairs.force);
-  io.vec(w.pairs.torqueI), io.vec(w.pairs.torqueJ), io.vec(w.pairs.touching);
+      io.vec(w.pairs.result);
+  io.vec(w.pairs.touching);
   io.vec(w.pairs.colStart), io.vec(w.pairs.colPair);
   io.vec(w.wallHistory), io.vec(w.wallTouching);
   io.vec(w.bodyId), io.vec(w.bodySlot), io.vec(w.sphereId), io.vec(w.sphereSlot), io.pod(w.rebuildsSinceSort);

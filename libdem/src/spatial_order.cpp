@@ -94,6 +94,7 @@ bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell) {
   for (auto* a : {&spheres.body, &sphereId}) permute(*a, sphereFrom, u);
   for (std::uint32_t& b : spheres.body) b = bodyTo[b];
   permute(spheres.material, sphereFrom);
+  permute(spheres.onWall, sphereFrom);
   for (std::size_t k = 0; k < ns; ++k) sphereSlot[sphereId[k]] = static_cast<std::uint32_t>(k);
 
   // Wall history rows move with their spheres.

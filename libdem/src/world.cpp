@@ -126,6 +126,7 @@ std::size_t World::addClump(ClumpTypeId type, const ClumpInit& init) {
     w.sphereSlot.push_back(static_cast<std::uint32_t>(s.size() - 1));
     s.wallF.push_back(Eigen::Vector3d::Zero());
     s.wallT.push_back(Eigen::Vector3d::Zero());
+    s.onWall.push_back(0);
     w.maxRadius = std::max(w.maxRadius, t.shape.radii[k]);
   }
   w.resizeWallHistory();

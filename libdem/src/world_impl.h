@@ -56,6 +56,7 @@ struct Spheres {
   std::vector<MaterialId> material;
   std::vector<Eigen::Vector3d> xRef;          ///< position at the last list build
   std::vector<Eigen::Vector3d> wallF, wallT;  ///< summed wall force on the sphere, torque on its body
+  std::vector<std::uint8_t> onWall;           ///< touches a wall now (wallF / wallT are valid)
   std::size_t size() const { return x.size(); }
 };
 
@@ -65,8 +66,12 @@ struct PairList {
   std::vector<std::uint32_t> rowStart;  ///< per sphere i, into j / history (size spheres + 1)
   std::vector<std::uint32_t> j;
   std::vector<contact::History> history;
-  std::vector<double> rStar, mStar;                      ///< reduced radius and mass of the pair
-  std::vector<Eigen::Vector3d> force, torqueI, torqueJ;  ///< on i, on body(i), on body(j)
+  std::vector<double> rStar, mStar;  ///< reduced radius and mass of the pair
+  /// A contact's results side by side: the gather reads them through an index, one line each.
+  struct Result {
+    Eigen::Vector3d force, torqueI, torqueJ;  ///< on i, on body(i), on body(j)
+  };
+  std::vector<Result> result;
   std::vector<std::uint8_t> touching;
   std::vector<std::uint32_t> colStart, colPair;  ///< transpose: pairs where a sphere is j
   std::size_t size() const { return j.size(); }
