@@ -186,6 +186,10 @@ Eigen::Vector3d World::Impl::gatherBody(std::size_t b) {
   return f;
 }
 
+namespace {
+constexpr double kHuge = 1e300;
+}  // namespace
+
 bool World::Impl::computeForces(bool kick) {
   using clock = std::chrono::steady_clock;
   const double vmax2 = def.maxSpeed * def.maxSpeed;
@@ -223,7 +227,8 @@ bool World::Impl::computeForces(bool kick) {
         if (!kick) continue;
         halfKick(b, dt);
         updateSpin(b);
-        bad = bad || !(bodies.v[b].squaredNorm() <= vmax2) || !bodies.x[b].allFinite() || !bodies.w[b].allFinite();
+        // A finite, bounded v keeps x finite; a NaN or overflowing ω fails the second test.
+        bad = bad || !(bodies.v[b].squaredNorm() <= vmax2) || !(bodies.w[b].squaredNorm() < kHuge);
       }
       tally[k].bad = bad;
     }

@@ -37,6 +37,9 @@ struct CosSinc {
 };
 
 inline CosSinc cosSinc(double t2) {
+  // |t| ≤ 1e-3 (the common case): to t⁴ and t⁶, the first dropped terms below 1e-22.
+  if (t2 <= 1e-6)
+    return {1 - t2 * 0.5 * (1 - t2 * (1.0 / 12) * (1 - t2 * (1.0 / 30))), 1 - t2 * (1.0 / 6) * (1 - t2 * (1.0 / 20))};
   if (t2 > 0.01) {
     const double t = std::sqrt(t2);
     return {std::cos(t), std::sin(t) / t};
