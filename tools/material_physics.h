@@ -39,7 +39,7 @@ struct HertzEllipse {
   double m = 1;
   double n = 1;
   /// The ASAE S368.4 constant K_U of the approach (deformation) at one contact:
-  /// K_U = K(e) (b/a)^(2/3) / E(e)^(1/3); (π/2)^(2/3) = 1.3503 for a sphere.
+  /// K_U = K(e) (b/a)^(2/3) / E(e)^(1/3); (π/2)^(2/3) = 1.3513 for a sphere.
   double ku = 0;
 };
 

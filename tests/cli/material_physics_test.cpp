@@ -106,3 +106,74 @@ TEST_CASE("material: eq. 14, eq. 15, tan of the incline and immersion density") 
   CHECK_THROWS_AS(staticFrictionFromAngle(90), std::invalid_argument);
   CHECK(immersionDensityKgM3(11.538, 25.0) == doctest::Approx(461.52));
 }
+
+namespace {
+
+// K(e) and E(e) of modulus e = √(1 − q²) by the arithmetic–geometric mean (Abramowitz &
+// Stegun 17.6.3–17.6.4): K = π / (2 M(1, q)), E = K (1 − Σₙ 2ⁿ⁻¹ cₙ²) with c₀ = e and
+// cₙ₊₁ = (aₙ − bₙ)/2. Neither GSL nor quadrature: a third, independent evaluation.
+struct EllipticPair {
+  double K, E;
+};
+EllipticPair agmElliptic(double q) {
+  double a = 1, b = q, c = std::sqrt(1 - q * q), weight = 0.5, sum = 0.5 * c * c;
+  for (int n = 1; n <= 40; ++n) {  // quadratic convergence: the last terms add nothing
+    c = (a - b) / 2;
+    const double mean = (a + b) / 2;
+    b = std::sqrt(a * b);
+    a = mean;
+    weight *= 2;
+    sum += weight * c * c;
+  }
+  const double K = std::numbers::pi / (2 * a);
+  return {K, K * (1 - sum)};
+}
+
+// K_U = K q^(2/3) / E^(1/3) with q from B/A = (E/q² − K)/(K − E) by plain bisection, so that
+// neither GSL's integrals nor its root finder enter.
+double agmKu(double cosTheta) {
+  const double target = (1 + cosTheta) / (1 - cosTheta);
+  double lo = 1e-9, hi = 1 - 1e-9;  // B/A falls from +∞ to 1 as q rises from 0 to 1
+  for (int i = 0; i < 200; ++i) {
+    const double q = (lo + hi) / 2;
+    const auto [K, E] = agmElliptic(q);
+    ((E / (q * q) - K) / (K - E) > target ? lo : hi) = q;
+  }
+  const double q = (lo + hi) / 2;
+  const auto [K, E] = agmElliptic(q);
+  return K * std::cbrt(q * q) / std::cbrt(E);
+}
+
+}  // namespace
+
+TEST_CASE("material: K_U agrees with an AGM evaluation, the elongated limit and the table in the docs") {
+  // 1. Independent evaluation (AGM + bisection) at the cos θ of the table in docs/MATERIAL.md
+  //    and at SH361's mean seed. GSL and the AGM are both good to ~1e-15 and the roots are
+  //    found to ~1e-14, so 1e-10 leaves room for round-off only; a wrong formula misses by > 1e-4.
+  for (double c : {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.656, 0.7, 0.8, 0.9, 0.95, 0.99, 0.999}) {
+    CAPTURE(c);
+    CHECK(hertzEllipse(c).ku == doctest::Approx(agmKu(c)).epsilon(1e-10));
+  }
+  // 2. The table docs/MATERIAL.md prints (4 decimals): each entry within half a unit of its
+  //    last digit of the independent value.
+  const double docTable[][2] = {{0, 1.3513},   {0.1, 1.3483}, {0.2, 1.3391},  {0.3, 1.3232},
+                                {0.4, 1.2997}, {0.5, 1.2670}, {0.6, 1.2222},  {0.7, 1.1602},
+                                {0.8, 1.0700}, {0.9, 0.9188}, {0.95, 0.7799}, {0.99, 0.5188}};
+  for (const auto& [c, ku] : docTable) {
+    CAPTURE(c);
+    const double independent = c == 0 ? std::pow(std::numbers::pi / 2, 2.0 / 3.0) : agmKu(c);
+    CHECK(std::abs(ku - independent) <= 0.5e-4 + 1e-12);
+  }
+  // 3. The elongated limit cos θ → 1 (q = b/a → 0): K ≈ ln(4/q), E ≈ 1 (A&S 17.3.26, 17.3.36)
+  //    give B/A ≈ 1 / (q² (ln(4/q) − 1)) and K_U ≈ ln(4/q) q^(2/3). The neglected terms are of
+  //    relative order q² ln(4/q), which bounds the difference.
+  for (double c : {0.999, 0.9999}) {
+    CAPTURE(c);
+    const double ratio = (1 + c) / (1 - c);
+    double q = 0.01;
+    for (int i = 0; i < 100; ++i) q = 1 / std::sqrt(ratio * (std::log(4 / q) - 1));
+    const double asymptotic = std::log(4 / q) * std::cbrt(q * q);
+    const double ku = hertzEllipse(c).ku;
+    CHECK(std::abs(ku - asymptotic) / ku < q * q * std::log(4 / q));
+  }
+}

@@ -1,5 +1,8 @@
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -79,8 +82,8 @@ TEST_CASE("simulate: an interrupted run leaves an incomplete result and resumes 
   // after the start, lands in it even when a loaded machine makes the fill slow.
   const auto cfg = tinyConfig(dir, {{"stages", {{"settle", {{"min_time_s", 0.6}, {"max_time_s", 1.0}}}}}});
   const auto out = dir / "out";
-  const std::string cmd = "timeout --preserve-status -s INT 4 '" + std::string(REPOSE_EXE) + "' simulate '" + cfg.string() +
-                          "' --out '" + out.string() + "' --threads 1 >/dev/null 2>&1";
+  const std::string cmd = "timeout --preserve-status -s INT 4 '" + std::string(REPOSE_EXE) + "' simulate '" +
+                          cfg.string() + "' --out '" + out.string() + "' --threads 1 >/dev/null 2>&1";
   const int status = std::system(cmd.c_str());
   CHECK(WEXITSTATUS(status) == 1);
   const json partial = json::parse(readWhole(out / "result.json"));
@@ -112,5 +115,98 @@ TEST_CASE("simulate: a non-physical or unknown config key stops before any work"
   const auto s = runRepose("simulate '" + cfg.string() + "' --set seed_seed.friction=0.3");
   CHECK(s.exitCode == 1);
   CHECK(s.err.find("unknown key /seed_seed/friction") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+namespace {
+
+// The numbers of a result that the physics decides (not the wall clock): per stage the steps,
+// simulated time and end, and the fill and heap measurements.
+json physicsOf(json result) {
+  json out{{"fill", result["fill"]}, {"geometric", result["geometric"]}, {"bed_height_mm", result["bed_height_mm"]}};
+  out["fill"].erase("wall_s");
+  for (auto& s : result["stages"]) {
+    s.erase("wall_s");
+    out["stages"].push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("simulate: a rain fill generates every seed under the top face and reproduces from its random seed") {
+  const auto dir = scratch("rain");
+  // The tiny heap filled by the particle factory, no rendering: 200 seeds at 1000 per second
+  // appear under the top face of a 100 mm cylinder and fall. Softer seeds (G = 0.5 MPa) and
+  // 30 % of the Rayleigh step cut the steps about sixfold: this test is about the factory, not
+  // the angle.
+  const json rain = {{"fill", {{"method", "rain"}, {"rain_rate_per_s", 1000}}},
+                     {"cylinder", {{"height_mm", 100}}},
+                     {"seed_material", {{"shear_modulus_pa", 5e5}}},
+                     {"solver", {{"time_step_fraction", 0.3}}},
+                     {"output", {{"render", false}}}};
+  const auto cfg = tinyConfig(dir, rain);
+  const auto run = [&](const fs::path& out, const std::string& extra = "") {
+    const auto r = runRepose("simulate '" + cfg.string() + "' --out '" + out.string() + "' --threads 1 --json" + extra);
+    REQUIRE_MESSAGE(r.exitCode == 0, r.err);
+    return json::parse(r.out);
+  };
+  const json a = run(dir / "a");
+  CHECK(a["complete"] == true);
+  const json& fill = a["fill"];
+  CHECK(fill["method"] == "rain");
+  CHECK(fill["seeds"] == 200);  // every requested seed was generated...
+  CHECK(fill["spheres"] == 1000);
+  CHECK(a["seeds"] == 200);  // ...and none was lost on the way to the heap
+  // Seeds are generated under the top face of the cylinder, whose wall keeps the config's height.
+  CHECK(fill["cylinder_wall_height_mm"].get<double>() == doctest::Approx(100));
+  CHECK(fill["column_top_mm"].get<double>() <= 100 + 1e-9);
+  // At most one seed per interval 1/rate, so the fill lasts at least count / rate = 0.2 s.
+  CHECK(fill["simulated_s"].get<double>() >= 200.0 / 1000 - 1e-9);
+  CHECK(fill["steps"].get<long>() > 0);
+  REQUIRE(a["stages"].size() == 4);
+  CHECK(a["stages"][0]["name"] == "fill");
+  CHECK(a["stages"][0]["steps"] == fill["steps"]);
+  // After falling and settling, the bed lies inside the cylinder, under its top face.
+  CHECK(a["bed_height_mm"].get<double>() > 0);
+  CHECK(a["bed_height_mm"].get<double>() < 100);
+  // Every sphere of the final heap is on or above the plate: nothing fell through.
+  std::istringstream csv(readWhole(dir / "a" / "final_state.csv"));
+  std::string line;
+  std::getline(csv, line);
+  int spheres = 0;
+  double lowest = 1;  // [m], the lowest point of any sphere
+  for (; std::getline(csv, line); ++spheres) {
+    double x, y, z, r;
+    char comma;
+    std::istringstream(line) >> x >> comma >> y >> comma >> z >> comma >> r;
+    lowest = std::min(lowest, z - r);
+  }
+  CHECK(spheres == 1000);
+  CHECK(lowest > -1e-4);  // contact overlaps with the plate are micrometres
+
+  // The same config (random seed 1) again: the same numbers and the same final state.
+  const json b = run(dir / "b");
+  CHECK(physicsOf(b) == physicsOf(a));
+  CHECK(readWhole(dir / "b" / "final_state.csv") == readWhole(dir / "a" / "final_state.csv"));
+  // Another random seed draws other seeds at other places.
+  const json c = run(dir / "c", " --set fill.random_seed=2");
+  CHECK(c["fill"]["mean_seed_volume_mm3"] != a["fill"]["mean_seed_volume_mm3"]);
+  CHECK(readWhole(dir / "c" / "final_state.csv") != readWhole(dir / "a" / "final_state.csv"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("simulate: a bad rain rate or fill method stops before any work") {
+  const auto dir = scratch("badrain");
+  const auto cfg = tinyConfig(dir, {{"fill", {{"method", "rain"}, {"rain_rate_per_s", 0}}}});
+  const auto r = runRepose("simulate '" + cfg.string() + "' --out '" + (dir / "out").string() + "'");
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.find("/fill/rain_rate_per_s = 0: must be > 0") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "out"));
+  const auto m = runRepose("simulate '" + cfg.string() + "' --set fill.rain_rate_per_s=3000 --set fill.method=drop" +
+                           " --out '" + (dir / "out").string() + "'");
+  CHECK(m.exitCode == 1);
+  CHECK(m.err.find("/fill/method = \"drop\": must be one of place, rain") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
 }
