@@ -61,7 +61,7 @@ void BM_DemStepMovingLattice(benchmark::State& state) {
 }
 BENCHMARK(BM_DemStepMovingLattice)
     ->ArgNames({"spheres", "threads", "shuffled"})
-    ->ArgsProduct({{2000, 8000, 32000, 128000}, {1, 2}, {0, 1}})
+    ->ArgsProduct({{2000, 8000, 32000}, {1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(1.0);
