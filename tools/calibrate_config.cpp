@@ -1,10 +1,12 @@
 #include "calibrate_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "heap_config.h"
 #include "json_config.h"
+#include "photo_target.h"
 #include "repose/doe/stats_describe.h"
 
 namespace repose::cli {
@@ -19,7 +21,8 @@ const json& calibrateDefaults() {
   static const json d = json::parse(R"({
     "simulation": null,
     "set": [],
-    "target": {"mean_deg": null, "sd_deg": 0, "n": 0, "values": [], "note": ""},
+    "target": {"mean_deg": null, "sd_deg": 0, "n": 0, "values": [], "photos": null, "note": ""},
+    "response": "geometric",
     "factors": null,
     "seed_key": "/fill/random_seed",
     "base_seed": 1,
@@ -27,7 +30,8 @@ const json& calibrateDefaults() {
     "ascent": {"skip": false, "steps": 5, "best": null},
     "surface": {"skip": false, "design": "grid", "center_points": 0, "ranges": null},
     "solve": {"closest_to": {}},
-    "verification": {"skip": false, "repeats": 5, "first_seed": 1001, "alpha": 0.05, "point": null},
+    "verification": {"skip": false, "repeats": 5, "first_seed": 1001, "alpha": 0.05, "point": null,
+                     "render": null},
     "on_failure": "stop",
     "executor": {"kind": "local", "jobs": 1, "threads_per_run": 1, "slurm_partition": ""}
   })");
@@ -45,6 +49,27 @@ json defaultFactors() {
 
 [[noreturn]] void bad(const fs::path& file, const std::string& pointer, const std::string& what) {
   throw std::runtime_error(file.string() + ": " + pointer + ": " + what);
+}
+
+// The image angle needs every stage that runs to render its heaps.
+void checkResponse(CalibrateConfig& c, const fs::path& file) {
+  c.response = c.json["response"];
+  if (c.response != "geometric" && c.response != "image")
+    bad(file, "/response", "must be \"geometric\" or \"image\", got \"" + c.response + "\"");
+  const json& render = c.verification["render"];
+  if (!render.is_null() && !render.is_boolean()) bad(file, "/verification/render", "must be true, false or null");
+  if (c.response != "image") return;
+  const bool simulationRenders = c.simulation["output"]["render"].get<bool>();
+  const bool designRuns = !c.screening["skip"].get<bool>() ||
+                          (!c.surface["ranges"].is_object() && !c.ascent["skip"].get<bool>()) ||
+                          !c.surface["skip"].get<bool>();
+  if (designRuns && !simulationRenders)
+    bad(file, "/response",
+        "\"image\" needs rendered heaps, but the simulation does not render (output/render is false): set "
+        "/simulation/output/render to true (or \"set\": [\"output.render=true\"]), or use \"geometric\"");
+  if (!c.verification["skip"].get<bool>() && !(render.is_boolean() ? render.get<bool>() : simulationRenders))
+    bad(file, "/verification/render",
+        "is false, but \"response\": \"image\" needs the verification runs rendered: set it to true or null");
 }
 
 }  // namespace
@@ -75,15 +100,32 @@ CalibrateConfig loadCalibrateConfig(const fs::path& file) {
   c.simulation = parseHeapConfig(sim, origin, simDir, j["set"].get<std::vector<std::string>>()).json;
 
   const json& t = j["target"];
-  if (!t["values"].empty()) {
+  if (!t["photos"].is_null()) {
+    if (!t["values"].empty() || !t["mean_deg"].is_null())
+      bad(file, "/target/photos", "give the target one way: photos, values or mean_deg");
+    std::vector<std::string> patterns;
+    if (t["photos"].is_string())
+      patterns.push_back(t["photos"]);
+    else if (t["photos"].is_array() &&
+             std::all_of(t["photos"].begin(), t["photos"].end(), [](const json& e) { return e.is_string(); }))
+      patterns = t["photos"].get<std::vector<std::string>>();
+    else
+      bad(file, "/target/photos", "must be a folder, photo file or glob, or an array of them");
+    c.targetPhotos = measureTargetPhotos(patterns, dir, file.string() + ": /target/photos");
+    if (c.targetPhotos.size() < 2)
+      bad(file, "/target/photos", "needs at least 2 photos, found " + std::to_string(c.targetPhotos.size()));
+    std::vector<double> values;
+    for (const auto& p : c.targetPhotos) values.push_back(p.measurement->meanDeg);
+    const auto s = doe::summarize(values);
+    c.target = {s.mean, std::sqrt(s.variance), values.size(), values};
+  } else if (!t["values"].empty()) {
     const auto values = t["values"].get<std::vector<double>>();
     if (values.size() < 2) bad(file, "/target/values", "needs at least 2 measurements");
-    c.target.values = values;
     const auto s = doe::summarize(values);
     c.target = {s.mean, std::sqrt(s.variance), values.size(), values};
   } else {
     if (!t["mean_deg"].is_number() || t["mean_deg"].get<double>() <= 0)
-      bad(file, "/target/mean_deg", "give the physical angle (> 0) or /target/values");
+      bad(file, "/target/mean_deg", "give the physical angle (> 0), /target/values or /target/photos");
     c.target = {t["mean_deg"].get<double>(), t["sd_deg"].get<double>(), t["n"].get<std::size_t>(), {}};
     if (c.target.sd < 0) bad(file, "/target/sd_deg", "must be >= 0");
   }
@@ -118,6 +160,7 @@ CalibrateConfig loadCalibrateConfig(const fs::path& file) {
   if (onFailure != "stop" && onFailure != "continue") bad(file, "/on_failure", "must be \"stop\" or \"continue\"");
   c.stopOnFailure = onFailure == "stop";
   if (c.verification["repeats"].get<int>() < 2) bad(file, "/verification/repeats", "must be >= 2");
+  checkResponse(c, file);
   return c;
 }
 

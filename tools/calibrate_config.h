@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calibration_stages.h"
+#include "measure_report.h"
 #include "repose/doe/coding.h"
 
 namespace repose::cli {
@@ -22,6 +23,8 @@ struct CalibrationFactor {
 struct CalibrateConfig {
   nlohmann::json simulation;  ///< the full heap config every run starts from (defaults applied)
   TargetSample target;
+  std::vector<PhotoResult> targetPhotos;  ///< the photos measured for the target, when it came from photos
+  std::string response;                   ///< "geometric" (result.json geometric/mean_deg) or "image"
   std::vector<CalibrationFactor> factors;
   std::string seedKey;    ///< JSON pointer of the run's random seed
   unsigned baseSeed = 1;  ///< the design runs' common seed (common random numbers)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "doe_json.h"
+#include "view_files.h"
 
 namespace repose::cli {
 
@@ -48,6 +49,30 @@ json verificationJson(const Verification& v, const std::vector<double>& values, 
           {"alpha", alpha},
           {"variance_differs", v.varianceDiffers},
           {"mean_differs", v.meanDiffers}};
+}
+
+json heapRunJson(unsigned seed, const std::string& hash, const json& result, const std::filesystem::path& workdir) {
+  const std::filesystem::path run = std::filesystem::path("runs") / hash;
+  json j = {{"seed", seed},
+            {"run", run.string()},
+            {"geometric_deg", result.at("geometric").at("mean_deg")},
+            {"image_deg", nullptr},
+            {"views", json::array()}};
+  if (!result.contains("image")) return j;
+  const json& image = result["image"];
+  if (image.contains("error")) j["image_error"] = image["error"];
+  if (image.contains("mean_deg")) j["image_deg"] = image["mean_deg"];
+  for (const auto& v : image.value("views", json::array())) {
+    json view = {{"azimuth_deg", v["azimuth_deg"]},
+                 {"left_deg", v["left_deg"]},
+                 {"right_deg", v["right_deg"]},
+                 {"mean_deg", v["mean_deg"]}};
+    // The heap test names every view's image by its azimuth (tools/heap_test.cpp).
+    const auto file = viewImagePath(run / "heap.png", v["azimuth_deg"].get<double>(), true);
+    if (std::filesystem::exists(workdir / file)) view["file"] = file.string();
+    j["views"].push_back(view);
+  }
+  return j;
 }
 
 }  // namespace repose::cli

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -18,5 +20,12 @@ nlohmann::json targetJson(const TargetSample& t);
 /// {mean_deg, sd_deg, target_deg, target_sd_deg, target_n, F, p_F, p_F_two_sided, t, df, p_t, ...}.
 nlohmann::json verificationJson(const Verification& v, const std::vector<double>& values,
                                 const std::vector<unsigned>& seeds, const TargetSample& t, double alpha);
+
+/// One verification run for the report's heap gallery: {"seed", "run" ("runs/<hash>"),
+/// "geometric_deg", "image_deg" (null when not rendered), "image_error" (when rendering failed),
+/// "views": [{"azimuth_deg", "left_deg", "right_deg", "mean_deg", "file" ("runs/<hash>/heap_<az>.png",
+/// relative to the workdir; only when the file is there)}]}.
+nlohmann::json heapRunJson(unsigned seed, const std::string& hash, const nlohmann::json& result,
+                           const std::filesystem::path& workdir);
 
 }  // namespace repose::cli

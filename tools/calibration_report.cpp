@@ -10,7 +10,9 @@
 
 #include "atomic_file.h"
 #include "base64.h"
+#include "calibration_gallery.h"
 #include "gnuplot.h"
+#include "report_section.h"
 
 namespace repose::cli {
 
@@ -19,18 +21,8 @@ using nlohmann::json;
 
 namespace {
 
-struct Table {
-  std::string title;
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-};
-
-struct Section {
-  std::string heading;
-  std::vector<std::string> text;
-  std::vector<Table> tables;
-  std::vector<std::pair<std::string, fs::path>> images;  // caption, PNG
-};
+using Table = ReportTable;
+using Section = ReportSection;
 
 std::string num(const json& v, const char* format = "%.4g") {
   if (!v.is_number()) return "–";
@@ -382,7 +374,9 @@ std::string html(const std::vector<Section>& sections, const std::string& intro)
        "body{font-family:sans-serif;max-width:1000px;margin:2em auto;color:#222}"
        "table{border-collapse:collapse;margin:0.5em 0 1.2em}td,th{border:1px solid #bbb;padding:3px 8px;"
        "text-align:right}th{background:#eee}caption{font-weight:bold;text-align:left;padding:4px 0}"
-       "img{max-width:100%}figure{margin:1em 0}figcaption{font-style:italic}</style></head><body>\n"
+       "img{max-width:100%}figure{margin:1em 0}figcaption{font-style:italic}"
+       "figure.thumb{display:inline-block;width:48%;margin:0.5em "
+       "1%;vertical-align:top;font-size:90%}</style></head><body>\n"
        "<h1>Calibration report</h1>\n<p>"
     << escapeHtml(intro) << "</p>\n";
   for (const auto& s : sections) {
@@ -400,8 +394,9 @@ std::string html(const std::vector<Section>& sections, const std::string& intro)
     }
     for (const auto& p : s.text) h << "<p>" << escapeHtml(p) << "</p>\n";
     for (const auto& [caption, png] : s.images)
-      h << "<figure><img alt=\"" << escapeHtml(caption) << "\" src=\"data:image/png;base64,"
-        << base64Encode(readBinary(png)) << "\"><figcaption>" << escapeHtml(caption) << "</figcaption></figure>\n";
+      h << (s.gallery ? "<figure class=\"thumb\">" : "<figure>") << "<img alt=\"" << escapeHtml(caption)
+        << "\" src=\"data:image/png;base64," << base64Encode(readBinary(png)) << "\"><figcaption>"
+        << escapeHtml(caption) << "</figcaption></figure>\n";
   }
   h << "</body></html>\n";
   return h.str();
@@ -419,6 +414,7 @@ void writeReport(const fs::path& workdir, json& report) {
   sections.push_back(ascentSection(report["ascent"], target, plots, report));
   sections.push_back(surfaceSection(report["surface"], target, plots, report));
   sections.push_back(verificationSection(report["verification"], plots, report));
+  for (auto& s : heapGallerySections(report, workdir, plots)) sections.push_back(std::move(s));
   Section result{"Calibrated parameters", {}, {{"Calibrated values (as Table 13)", {"config key", "value"}, {}}}, {}};
   for (auto it = report["calibrated"].begin(); it != report["calibrated"].end(); ++it)
     result.tables[0].rows.push_back({it.key(), num(it.value())});
@@ -427,9 +423,13 @@ void writeReport(const fs::path& workdir, json& report) {
     result.text.push_back(std::to_string(report["failed_runs"].size()) +
                           " run(s) failed and were left out of the analysis: see report.json failed_runs.");
   sections.push_back(result);
-  char intro[256];
-  std::snprintf(intro, sizeof intro, "Target: %.3f ± %.3f deg (n = %d). Response: geometric repose angle of the heap.",
-                target, report["target"]["sd_deg"].get<double>(), report["target"]["n"].get<int>());
+  char intro[512];
+  std::snprintf(intro, sizeof intro, "Target: %.3f ± %.3f deg (n = %d%s). Response: %s.", target,
+                report["target"]["sd_deg"].get<double>(), report["target"]["n"].get<int>(),
+                report["target"].contains("photos") ? ", measured from photos" : "",
+                report.value("response", "geometric") == "image"
+                    ? "repose angle of the rendered heap, measured by the photo pipeline (mean of the views)"
+                    : "geometric repose angle of the heap");
   writeFileAtomically(workdir / "report.json", report.dump(2) + "\n");
   writeFileAtomically(workdir / "report.md", markdown(sections, intro));
   writeFileAtomically(workdir / "report.html", html(sections, intro));

@@ -55,8 +55,11 @@ class Calibration {
     report_ = {{"config", c_.json},
                {"workdir", store_.workdir().string()},
                {"target", targetJson(c_.target)},
+               {"response", c_.response},
                {"factors", factorsJson()},
                {"failed_runs", json::array()}};
+    report_["target"]["note"] = c_.json["target"]["note"];
+    if (!c_.targetPhotos.empty()) report_["target"]["photos"] = measureReportJson(c_.targetPhotos, std::nullopt);
     const auto significant = screening();
     const auto surfaceBox = ascent(significant);
     const auto chosen = surface(significant, surfaceBox);
@@ -71,9 +74,24 @@ class Calibration {
   }
 
  private:
-  // Runs (or finds finished) the points of one stage; returns each run's geometric angle, or
-  // nothing for a failed run when the config says to go on.
-  std::vector<std::optional<double>> runStage(const std::string& stage, const std::vector<json>& points) {
+  // The response of a finished run: its geometric or its image angle (docs/CALIBRATE.md
+  // "response"); a run without the image angle it should have is an error saying why.
+  std::optional<double> response(const json& result, std::string& error) const {
+    if (c_.response == "geometric") return result.at("geometric").at("mean_deg").get<double>();
+    if (result.contains("image") && result["image"].contains("mean_deg"))
+      return result["image"]["mean_deg"].get<double>();
+    error = "no image angle in result.json (" +
+            (result.contains("image") ? "rendering failed: " + result["image"].value("error", std::string("?"))
+                                      : std::string("the run was not rendered")) +
+            ")";
+    return std::nullopt;
+  }
+
+  // Runs (or finds finished) the points of one stage; returns each run's response (geometric or
+  // image angle), or nothing for a failed run when the config says to go on. `hashesOut`, if
+  // given, receives the runs' hashes in order.
+  std::vector<std::optional<double>> runStage(const std::string& stage, const std::vector<json>& points,
+                                              std::vector<std::string>* hashesOut = nullptr) {
     std::vector<std::string> hashes;
     for (const auto& p : points) hashes.push_back(store_.add(p));
     const fs::path manifest = store_.writeManifest(stage, hashes);
@@ -91,12 +109,15 @@ class Calibration {
     json failures = json::array();
     for (std::size_t i = 0; i < hashes.size(); ++i) {
       const auto r = store_.result(hashes[i]);
+      std::string why;
       if (r) {
-        y.push_back(r->at("geometric").at("mean_deg").get<double>());
-        continue;
+        y.push_back(response(*r, why));
+        if (y.back()) continue;
+        y.pop_back();
+      } else {
+        why = store_.failure(hashes[i]).value_or("did not finish (see " +
+                                                 (store_.runDir(hashes[i]) / "log.txt").string() + ")");
       }
-      const auto why = store_.failure(hashes[i]).value_or("did not finish (see " +
-                                                          (store_.runDir(hashes[i]) / "log.txt").string() + ")");
       failures.push_back({{"stage", stage}, {"index", i}, {"run", hashes[i]}, {"error", why}});
       y.push_back(std::nullopt);
     }
@@ -110,6 +131,7 @@ class Calibration {
       throw std::runtime_error(std::to_string(failures.size()) + " run(s) of stage " + stage +
                                " failed (first: " + failures[0]["error"].get<std::string>() +
                                "); rerun to retry them, or set \"on_failure\": \"continue\"");
+    if (hashesOut) *hashesOut = hashes;
     return y;
   }
 
@@ -267,13 +289,25 @@ class Calibration {
     for (int i = 0; i < repeats; ++i) {
       seeds.push_back(first + static_cast<unsigned>(i));
       points.push_back(pointConfig(c_, chosen, seeds.back()));
+      // A per-stage override: render the verification heaps (for the report) without rendering
+      // every design run. It is part of the run's config, hence of its hash.
+      if (v["render"].is_boolean()) points.back()["output"]["render"] = v["render"];
     }
-    const auto y = runStage("verification", points);
+    std::vector<std::string> hashes;
+    const auto y = runStage("verification", points, &hashes);
     std::vector<double> values;
-    for (const auto& v2 : y)
-      if (v2) values.push_back(*v2);
+    std::vector<unsigned> kept;
+    json heaps = json::array();
+    for (std::size_t i = 0; i < y.size(); ++i) {
+      if (!y[i]) continue;
+      values.push_back(*y[i]);
+      kept.push_back(seeds[i]);
+      heaps.push_back(heapRunJson(seeds[i], hashes[i], *store_.result(hashes[i]), store_.workdir()));
+    }
     const auto r = verify(values, c_.target, v["alpha"].get<double>());
-    report_["verification"] = verificationJson(r, values, seeds, c_.target, v["alpha"].get<double>());
+    report_["verification"] = verificationJson(r, values, kept, c_.target, v["alpha"].get<double>());
+    report_["verification"]["rendered"] = points.front()["output"]["render"];
+    report_["verification"]["runs"] = heaps;
   }
 
   const CalibrateConfig& c_;

@@ -143,6 +143,11 @@ TEST_CASE("calibrate: kill -9 and rerun finishes without redoing finished runs")
   CHECK(report["verification"]["seeds"] == json::array({1001, 1002}));
   CHECK(report["ascent"]["design"]["runs"].size() == 3);
   for (const char* f : {"report.json", "report.md", "report.html", "calibrated.json"}) CHECK(fs::exists(work / f));
+  // The runs did not render: the report says so and how to turn it on, rather than leaving it out.
+  const std::string md = readWhole(work / "report.md");
+  CHECK(md.find("## Rendered heaps (verification runs)") != std::string::npos);
+  CHECK(md.find("were not rendered") != std::string::npos);
+  CHECK(md.find("\"verification\": {\"render\": true}") != std::string::npos);
   std::ifstream calibrated(work / "calibrated.json");
   CHECK(json::parse(calibrated)["seed_seed"]["static_friction"] == 0.4);
 

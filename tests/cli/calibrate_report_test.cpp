@@ -1,0 +1,195 @@
+// repose calibrate's target photos, image response and the report's heap pictures, on the bundled
+// synthetic photos (samples/photos) and a tiny heap test (150 seeds, short stages): with every
+// design stage skipped, the photo tests run no simulation and the rendered one runs two.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <string>
+
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+#include "run_command.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+// 'path', for a shell command line (built by appending: GCC 12 warns falsely on "'" + string).
+std::string quoted(const fs::path& p) {
+  std::string q = "'";
+  q += p.string();
+  q += '\'';
+  return q;
+}
+
+struct CalibrateScratch {
+  fs::path dir;
+  explicit CalibrateScratch(const std::string& name)
+      : dir(fs::temp_directory_path() / ("repose-calib-report-" + name + "-" + std::to_string(::getpid()))) {
+    fs::remove_all(dir);
+    fs::create_directories(dir / "photos");
+  }
+  ~CalibrateScratch() { fs::remove_all(dir); }
+  // Copies bundled synthetic photos into DIR/photos.
+  void copyPhotos(std::initializer_list<const char*> names) const {
+    for (const char* n : names)
+      fs::copy_file(fs::path(REPOSE_SOURCE_DIR) / "samples" / "photos" / n, dir / "photos" / n);
+  }
+  fs::path config(const json& c) const {
+    const auto file = dir / "calibrate.json";
+    std::ofstream(file) << c.dump(2);
+    return file;
+  }
+  CommandResult calibrate(const json& c, const std::string& flags = "--json") const {
+    return runRepose("calibrate " + quoted(config(c)) + " --workdir " + quoted(dir / "work") + " " + flags);
+  }
+};
+
+// One factor, screening, ascent and surface skipped: only the verification (when not skipped)
+// simulates anything.
+json photoCalibration(const json& photos) {
+  json c = json::parse(R"({
+    "simulation": {"name": "tiny", "seed": {"spheres": 5}, "fill": {"count": 150},
+                   "measure": {"azimuth_slices": 2},
+                   "stages": {"settle": {"min_time_s": 0.02, "max_time_s": 0.15},
+                              "heap_settle": {"min_time_s": 0.02, "max_time_s": 0.2}},
+                   "output": {"render": false, "views_deg": [0, 90]}, "solver": {"threads": 1}},
+    "factors": [{"name": "A", "key": "/seed_seed/static_friction", "low": 0.3, "high": 0.5}],
+    "screening": {"skip": true, "significant": ["A"]},
+    "surface": {"skip": true, "ranges": {"A": [0.3, 0.5]}},
+    "verification": {"skip": true, "repeats": 2, "point": {"A": 0.4}},
+    "executor": {"jobs": 2}})");
+  c["target"] = {{"photos", photos}};
+  return c;
+}
+
+json measureSummary(const std::string& args) {
+  const auto r = runRepose("measure " + args + " --json");
+  REQUIRE_MESSAGE(r.exitCode == 0, r.err);
+  return json::parse(r.out)["summary"]["mean_deg"];
+}
+
+void checkTargetEquals(const json& target, const json& summary) {
+  CHECK(target["n"] == summary["n"]);
+  CHECK(target["mean_deg"].get<double>() == doctest::Approx(summary["mean"].get<double>()).epsilon(1e-12));
+  CHECK(target["sd_deg"].get<double>() == doctest::Approx(summary["sd"].get<double>()).epsilon(1e-12));
+}
+
+}  // namespace
+
+TEST_CASE("calibrate report: a folder of photos as the target is repose measure's batch summary") {
+  CalibrateScratch s("photos");
+  s.copyPhotos(
+      {"sh361-like-clean.png", "sh363-like-plate.jpg", "steep-light-heap.png", "clutter.jpg", "shallow-gradient.jpg"});
+  auto r = s.calibrate(photoCalibration("photos"));  // a folder, relative to the config
+  REQUIRE_MESSAGE(r.exitCode == 0, r.err);
+  auto report = json::parse(r.out);
+  const json folder = measureSummary(quoted(s.dir / "photos"));
+  REQUIRE(folder["n"] == 5);
+  checkTargetEquals(report["target"], folder);
+  CHECK(report["target"]["values_deg"].size() == 5);
+  CHECK(report["target"]["photos"]["results"].size() == 5);
+  CHECK(fs::exists(s.dir / "work" / "plots" / "photo-5.png"));
+  const std::string md = readWhole(s.dir / "work" / "report.md");
+  CHECK(md.find("## Target photos") != std::string::npos);
+  CHECK(md.find("photo clutter.jpg: ") != std::string::npos);
+  CHECK(md.find("measured from photos") != std::string::npos);
+
+  // A glob picks the PNGs only; its summary is measure's on the same two files.
+  r = s.calibrate(photoCalibration("photos/*.png"));
+  REQUIRE_MESSAGE(r.exitCode == 0, r.err);
+  report = json::parse(r.out);
+  checkTargetEquals(report["target"], measureSummary(quoted(s.dir / "photos" / "sh361-like-clean.png") + " " +
+                                                     quoted(s.dir / "photos" / "steep-light-heap.png")));
+  CHECK(report["target"]["n"] == 2);
+}
+
+TEST_CASE("calibrate report: a target photo that does not measure is a one-line error naming it") {
+  CalibrateScratch s("badphoto");
+  s.copyPhotos({"sh361-like-clean.png"});
+  std::ofstream(s.dir / "photos" / "broken.png") << "not a png";
+  auto r = s.calibrate(photoCalibration("photos"));
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.find("/target/photos") != std::string::npos);
+  CHECK(r.err.find("broken.png") != std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK_FALSE(fs::exists(s.dir / "work" / "report.json"));
+
+  r = s.calibrate(photoCalibration("nothing/*.jpg"));
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.find("no photo matches") != std::string::npos);
+
+  fs::remove(s.dir / "photos" / "broken.png");  // one photo left: no SD
+  r = s.calibrate(photoCalibration("photos"));
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.find("at least 2 photos") != std::string::npos);
+}
+
+TEST_CASE("calibrate report: the image response is refused when the runs do not render") {
+  CalibrateScratch s("noimage");
+  s.copyPhotos({"sh361-like-clean.png", "sh363-like-plate.jpg"});
+  auto c = photoCalibration("photos");
+  c["response"] = "image";
+  c["verification"]["skip"] = false;
+  auto r = s.calibrate(c);  // the simulation does not render, nor does the verification
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.find("/verification/render") != std::string::npos);
+  CHECK(r.err.find("\"image\"") != std::string::npos);
+  c["ascent"] = {{"steps", 2}};
+  c["surface"].erase("ranges");  // now the ascent runs too, unrendered
+  r = s.calibrate(c);
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.find("/response") != std::string::npos);
+  CHECK(r.err.find("output/render") != std::string::npos);
+  c["response"] = "images";
+  r = s.calibrate(c);
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.find("\"geometric\" or \"image\"") != std::string::npos);
+  CHECK_FALSE(fs::exists(s.dir / "work" / "runs"));  // nothing was run
+}
+
+TEST_CASE("calibrate report: rendered verification heaps next to the target photos, image angle as response") {
+  CalibrateScratch s("heaps");
+  s.copyPhotos({"sh361-like-clean.png", "sh363-like-plate.jpg"});
+  auto c = photoCalibration("photos");
+  c["response"] = "image";
+  c["verification"]["skip"] = false;
+  c["verification"]["render"] = true;  // the per-stage override: the simulation itself does not render
+  const auto r = s.calibrate(c);
+  REQUIRE_MESSAGE(r.exitCode == 0, r.err);
+  const auto report = json::parse(r.out);
+  const auto& v = report["verification"];
+  REQUIRE(v["runs"].size() == 2);
+  CHECK(v["rendered"] == true);
+  const fs::path work = s.dir / "work";
+  for (std::size_t i = 0; i < 2; ++i) {
+    // The response is each run's rendered-image angle, not its geometric one.
+    const fs::path run = work / v["runs"][i]["run"].get<std::string>();
+    const auto result = json::parse(readWhole(run / "result.json"));
+    CHECK(json::parse(readWhole(run / "point.json"))["output"]["render"] == true);
+    CHECK(v["values_deg"][i].get<double>() == result["image"]["mean_deg"].get<double>());
+    CHECK(v["values_deg"][i].get<double>() != result["geometric"]["mean_deg"].get<double>());
+    REQUIRE(v["runs"][i]["views"].size() == 2);
+    for (const auto& view : v["runs"][i]["views"]) CHECK(fs::exists(work / view["file"].get<std::string>()));
+  }
+  const std::string html = readWhole(work / "report.html");
+  CHECK(html.find("<h2>Rendered heaps (verification runs)</h2>") != std::string::npos);
+  CHECK(html.find("seed 1001, azimuth 90°: ") != std::string::npos);
+  CHECK(html.find("photo sh363-like-plate.jpg: ") != std::string::npos);
+  CHECK(html.find("were not rendered") == std::string::npos);
+  // 2 photos + 2 runs × 2 views as thumbnails, besides the verification box plot.
+  std::size_t embedded = 0;
+  for (auto at = html.find("figure class=\"thumb\"><img"); at != std::string::npos;
+       at = html.find("figure class=\"thumb\"><img", at + 1))
+    ++embedded;
+  CHECK(embedded == 6);
+  const std::string md = readWhole(work / "report.md");
+  CHECK(md.find("](plots/heap-1002-0.png)") != std::string::npos);
+  CHECK(fs::exists(work / "plots" / "heap-1002-0.png"));
+}

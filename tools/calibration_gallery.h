@@ -1,0 +1,20 @@
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "report_section.h"
+
+namespace repose::cli {
+
+/// The report's sections of pictures: the target photos (report.json target/photos), then the
+/// verification runs' rendered views (verification/runs), each labelled with its measured angle,
+/// as thumbnails written to `plots` (photo-<n>.png, heap-<seed>-<azimuth>.png). They say plainly,
+/// and how to turn them on, when the target did not come from photos or the runs were not
+/// rendered. A picture that cannot be read is named in the text and in report["plot_errors"].
+std::vector<ReportSection> heapGallerySections(nlohmann::json& report, const std::filesystem::path& workdir,
+                                               const std::filesystem::path& plots);
+
+}  // namespace repose::cli
