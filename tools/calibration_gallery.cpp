@@ -19,10 +19,11 @@ namespace {
 // Thumbnails keep the self-contained HTML small: a lab photo may be 12 megapixels.
 constexpr int kThumbnailWidthPx = 640;
 
-std::string degrees(const json& v) {
+// "21.35°" in captions; without the unit ("21.35") in table cells under a "[deg]" header.
+std::string degrees(const json& v, const char* format = "%.2f°") {
   if (!v.is_number()) return "–";
   char b[32];
-  std::snprintf(b, sizeof b, "%.2f°", v.get<double>());
+  std::snprintf(b, sizeof b, format, v.get<double>());
   return b;
 }
 
@@ -77,7 +78,8 @@ void addHeaps(const json& v, const fs::path& workdir, const fs::path& plots, Rep
   std::size_t shown = 0;
   std::vector<std::string> errors;
   for (const auto& r : v["runs"]) {
-    table.rows.push_back({r["seed"].dump(), degrees(r["geometric_deg"]), degrees(r["image_deg"]), r["run"]});
+    table.rows.push_back(
+        {r["seed"].dump(), degrees(r["geometric_deg"], "%.2f"), degrees(r["image_deg"], "%.2f"), r["run"]});
     if (r.contains("image_error"))
       errors.push_back("seed " + r["seed"].dump() + ": " + r["image_error"].get<std::string>());
     for (const auto& view : r["views"]) {

@@ -111,9 +111,10 @@ class Calibration {
       const auto r = store_.result(hashes[i]);
       std::string why;
       if (r) {
-        y.push_back(response(*r, why));
-        if (y.back()) continue;
-        y.pop_back();
+        if (const auto value = response(*r, why)) {
+          y.push_back(value);
+          continue;
+        }
       } else {
         why = store_.failure(hashes[i]).value_or("did not finish (see " +
                                                  (store_.runDir(hashes[i]) / "log.txt").string() + ")");

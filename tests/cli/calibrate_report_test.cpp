@@ -69,6 +69,15 @@ json photoCalibration(const json& photos) {
   return c;
 }
 
+// Two photos as the target, the image angle as the response, and a verification of 2 runs.
+json imageCalibration(const CalibrateScratch& s) {
+  s.copyPhotos({"sh361-like-clean.png", "sh363-like-plate.jpg"});
+  auto c = photoCalibration("photos");
+  c["response"] = "image";
+  c["verification"]["skip"] = false;
+  return c;
+}
+
 json measureSummary(const std::string& args) {
   const auto r = runRepose("measure " + args + " --json");
   REQUIRE_MESSAGE(r.exitCode == 0, r.err);
@@ -133,10 +142,7 @@ TEST_CASE("calibrate report: a target photo that does not measure is a one-line 
 
 TEST_CASE("calibrate report: the image response is refused when the runs do not render") {
   CalibrateScratch s("noimage");
-  s.copyPhotos({"sh361-like-clean.png", "sh363-like-plate.jpg"});
-  auto c = photoCalibration("photos");
-  c["response"] = "image";
-  c["verification"]["skip"] = false;
+  auto c = imageCalibration(s);
   auto r = s.calibrate(c);  // the simulation does not render, nor does the verification
   CHECK(r.exitCode == 1);
   CHECK(r.err.find("/verification/render") != std::string::npos);
@@ -156,10 +162,7 @@ TEST_CASE("calibrate report: the image response is refused when the runs do not 
 
 TEST_CASE("calibrate report: rendered verification heaps next to the target photos, image angle as response") {
   CalibrateScratch s("heaps");
-  s.copyPhotos({"sh361-like-clean.png", "sh363-like-plate.jpg"});
-  auto c = photoCalibration("photos");
-  c["response"] = "image";
-  c["verification"]["skip"] = false;
+  auto c = imageCalibration(s);
   c["verification"]["render"] = true;  // the per-stage override: the simulation itself does not render
   const auto r = s.calibrate(c);
   REQUIRE_MESSAGE(r.exitCode == 0, r.err);
