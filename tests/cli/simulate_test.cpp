@@ -78,13 +78,20 @@ TEST_CASE("simulate: a tiny heap runs every stage and writes its result, state a
 
 TEST_CASE("simulate: an interrupted run leaves an incomplete result and resumes to the end") {
   const auto dir = scratch("resume");
-  // A long settle (at least 0.6 s simulated: over ten seconds here) so that the interrupt, 4 s
-  // after the start, lands in it even when a loaded machine makes the fill slow.
+  // A long settle (at least 0.6 s simulated, seconds of wall time); the interrupt comes 0.3 s
+  // after the fill's restart file appears, so it lands in the settle however fast or loaded the
+  // machine is (a fixed delay did not: the fill's wall time varies several-fold with the load).
   const auto cfg = tinyConfig(dir, {{"stages", {{"settle", {{"min_time_s", 0.6}, {"max_time_s", 1.0}}}}}});
   const auto out = dir / "out";
-  const std::string cmd = "timeout --preserve-status -s INT 4 '" + std::string(REPOSE_EXE) + "' simulate '" +
-                          cfg.string() + "' --out '" + out.string() + "' --threads 1 >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
+  const fs::path script = dir / "interrupt.sh";
+  {
+    std::ofstream sh(script);
+    sh << "'" << REPOSE_EXE << "' simulate '" << cfg.string() << "' --out '" << out.string()
+       << "' --threads 1 >/dev/null 2>&1 &\npid=$!\nfor i in $(seq 2400); do [ -f '"
+       << (out / "stage_fill.restart").string()
+       << "' ] && break; sleep 0.05; done\nsleep 0.3\nkill -INT $pid\nwait $pid\n";
+  }
+  const int status = std::system(("bash '" + script.string() + "'").c_str());
   CHECK(WEXITSTATUS(status) == 1);
   const json partial = json::parse(readWhole(out / "result.json"));
   CHECK(partial["complete"] == false);
