@@ -101,10 +101,10 @@ struct RunResult {
 
 /// Wall-clock time spent per stage of World::step, accumulated [s].
 struct Profile {
-  double integrate = 0;           ///< Both half kicks, drift, rotation, sphere placement, guard.
+  double integrate = 0;           ///< First half kick, drift, rotation, sphere placement, skin test.
   double neighbours = 0;          ///< Cell grid, counting sort, Verlet list rebuild, history carry-over.
   double contacts = 0;            ///< Sphere–sphere and sphere–wall contact forces.
-  double gather = 0;              ///< Fixed-order sum of contact forces per body.
+  double gather = 0;              ///< Fixed-order sum of contact forces per body, second half kick, guard.
   std::int64_t steps = 0;         ///< Steps profiled.
   std::int64_t listRebuilds = 0;  ///< Verlet list rebuilds.
   std::int64_t pairsListed = 0;   ///< Verlet-list pairs tested, summed over the steps.
