@@ -161,7 +161,7 @@ double World::Impl::wallContacts(std::size_t s, std::int64_t& touching) {
   return worst;
 }
 
-Eigen::Vector3d World::Impl::gatherBody(std::size_t b) {
+void World::Impl::gatherBody(std::size_t b) {
   Eigen::Vector3d f = bodies.mass[b] * def.gravity, t = Eigen::Vector3d::Zero();
   const std::uint32_t s0 = bodies.firstSphere[b], s1 = s0 + bodies.sphereCount[b];
   for (std::uint32_t s = s0; s < s1; ++s) {
@@ -183,16 +183,10 @@ Eigen::Vector3d World::Impl::gatherBody(std::size_t b) {
   }
   bodies.f[b] = f;
   bodies.t[b] = t;
-  return f;
 }
-
-namespace {
-constexpr double kHuge = 1e300;
-}  // namespace
 
 bool World::Impl::computeForces(bool kick) {
   using clock = std::chrono::steady_clock;
-  const double vmax2 = def.maxSpeed * def.maxSpeed;
   const std::size_t parts = parallel() ? static_cast<std::size_t>(threads()) : 1;
   const std::vector<std::uint32_t>& blocks = bodyBlocks(parts);
   // Per block: largest overlap / radius (pair, wall), contacts, a body too fast or not finite.
@@ -227,8 +221,7 @@ bool World::Impl::computeForces(bool kick) {
         if (!kick) continue;
         halfKick(b, dt);
         updateSpin(b);
-        // A finite, bounded v keeps x finite; a NaN or overflowing ω fails the second test.
-        bad = bad || !(bodies.v[b].squaredNorm() <= vmax2) || !(bodies.w[b].squaredNorm() < kHuge);
+        bad = bad || unstable(b);
       }
       tally[k].bad = bad;
     }

@@ -111,18 +111,15 @@ bool World::Impl::driftAndPlace() {
 
 void World::Impl::guard(bool bodyFlagged) const {
   long bad = -1;
-  if (bodyFlagged) {
-    const double vmax2 = def.maxSpeed * def.maxSpeed;
+  if (bodyFlagged)
     for (std::size_t b = 0; b < bodies.size() && bad < 0; ++b)
-      if (!(bodies.v[b].squaredNorm() <= vmax2) || !bodies.x[b].allFinite() || !bodies.w[b].allFinite())
-        bad = static_cast<long>(b);
-  }
+      if (unstable(b)) bad = static_cast<long>(b);
   // The common case returns before anything is allocated.
   if (bad < 0 && std::max(worstPairOverlap, worstWallOverlap) <= def.maxOverlapFraction) return;
   std::ostringstream why;
   if (bad >= 0) {
     const auto b = static_cast<std::size_t>(bad);
-    if (!bodies.x[b].allFinite() || !bodies.v[b].allFinite() || !bodies.w[b].allFinite())
+    if (!bodies.x[b].allFinite() || !bodies.v[b].allFinite() || !(bodies.w[b].squaredNorm() < 1e300))
       why << "body " << b << " has a non-finite position or velocity";
     else
       why << "body " << b << " moves at " << bodies.v[b].norm() << " m/s (limit " << def.maxSpeed << " m/s)";

@@ -125,7 +125,7 @@ struct World::Impl {
   // Counts the contacts it computed into `touching`.
   [[gnu::always_inline]] inline double wallContacts(std::size_t sphere, std::int64_t& touching);
   [[gnu::always_inline]] inline double pairContacts(std::size_t sphere, std::int64_t& touching);
-  Eigen::Vector3d gatherBody(std::size_t body);
+  void gatherBody(std::size_t body);
   /// Body blocks for `parts` threads (recomputed when the bodies or the thread count changed).
   const std::vector<std::uint32_t>& bodyBlocks(std::size_t parts);
   void partitionBodies(std::size_t parts);
@@ -136,6 +136,12 @@ struct World::Impl {
   void halfKick(std::size_t b, double h) {
     bodies.v[b] += (0.5 * h * bodies.invMass[b]) * bodies.f[b];
     bodies.L[b] += (0.5 * h) * bodies.t[b];
+  }
+  /// Body b moves faster than maxSpeed or its state is not finite: a finite, bounded v keeps x
+  /// finite, and a NaN or overflowing ω fails the second test. The kick flags with it and the
+  /// guard finds the body with it.
+  bool unstable(std::size_t b) const {
+    return !(bodies.v[b].squaredNorm() <= def.maxSpeed * def.maxSpeed) || !(bodies.w[b].squaredNorm() < 1e300);
   }
   /// ω from L and the orientation (an isotropic body needs no rotation matrix).
   void updateSpin(std::size_t b) {
