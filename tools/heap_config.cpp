@@ -21,7 +21,7 @@ constexpr const char* kDefaults = R"json({
   "volume_distribution": {"mean_mm3": 299.55, "sd_mm3": 64.94, "truncate_sd": 2.0},
   "cylinder": {"diameter_mm": 70, "height_mm": 210, "lift_speed_mm_s": 500, "lift_clearance_mm": 20},
   "plate": {"size_mm": 450},
-  "fill": {"method": "place", "count": 1500, "rain_rate_per_s": 3000, "random_seed": 1},
+  "fill": {"method": "place", "count": 1500, "height_mm": null, "rain_rate_per_s": 3000, "random_seed": 1},
   "solver": {"time_step_fraction": 0.2, "time_step_s": null, "rolling_model": "type_a", "threads": 0},
   "stages": {
     "settle": {"ke_per_particle_j": 1e-9, "min_time_s": 0.1, "max_time_s": 3.0},
@@ -63,8 +63,8 @@ struct Reader {
     const double x = number(pointer);
     const bool ok = (loOpen ? x > lo : x >= lo) && (hiOpen ? x < hi : x <= hi);
     if (!ok)
-      fail(pointer, std::string("must be in ") + (loOpen ? "(" : "[") + std::to_string(lo) + ", " +
-                        std::to_string(hi) + (hiOpen ? ")" : "]"));
+      fail(pointer, std::string("must be in ") + (loOpen ? "(" : "[") + std::to_string(lo) + ", " + std::to_string(hi) +
+                        (hiOpen ? ")" : "]"));
     return x;
   }
   int integer(const std::string& pointer, int lo, int hi) const {
@@ -106,8 +106,8 @@ const nlohmann::json& heapConfigDefaults() {
   return defaults;
 }
 
-HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin,
-                           const std::filesystem::path& baseDir, const std::vector<std::string>& overrides) {
+HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin, const std::filesystem::path& baseDir,
+                           const std::vector<std::string>& overrides) {
   const nlohmann::json j = applyOverrides(overlayConfig(heapConfigDefaults(), user, origin), overrides);
   const Reader r{j, origin};
   HeapConfig c;
@@ -144,6 +144,12 @@ HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin
                                   " mm) does not fit the cylinder (" + std::to_string(c.cylinderDiameterMm) + " mm)");
   c.fillMethod = r.oneOf("/fill/method", {"place", "rain"});
   c.fillCount = r.integer("/fill/count", 1, 10'000'000);
+  if (!j["fill"]["height_mm"].is_null()) {
+    c.fillHeightMm = r.positive("/fill/height_mm");
+    if (*c.fillHeightMm >= c.cylinderHeightMm)
+      r.fail("/fill/height_mm",
+             "must be below /cylinder/height_mm (" + nlohmann::json(c.cylinderHeightMm).dump() + " mm)");
+  }
   c.rainRatePerS = r.positive("/fill/rain_rate_per_s");
   c.randomSeed = static_cast<unsigned>(r.integer("/fill/random_seed", 0, 2'147'483'647));
   c.timeStepFraction = r.within("/solver/time_step_fraction", 0, 1, true, false);

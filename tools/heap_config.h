@@ -18,9 +18,9 @@ struct MaterialConfig {
 
 /// Contact properties of one material pair.
 struct PairConfig {
-  double restitution = 0;     ///< coefficient of restitution e, in (0, 1]
-  double staticFriction = 0;  ///< μs, ≥ 0
-  double rollingFriction = 0; ///< μr, ≥ 0
+  double restitution = 0;      ///< coefficient of restitution e, in (0, 1]
+  double staticFriction = 0;   ///< μs, ≥ 0
+  double rollingFriction = 0;  ///< μr, ≥ 0
 };
 
 /// The end of one simulation stage: at rest (mean kinetic energy per particle below a
@@ -44,19 +44,20 @@ struct HeapConfig {
   double volumeMeanMm3 = 0, volumeSdMm3 = 0;  ///< normal seed-volume distribution
   double volumeTruncateSd = 0;                ///< draws beyond mean ± this many SD are redrawn
   double cylinderDiameterMm = 0, cylinderHeightMm = 0, liftSpeedMmS = 0;
-  double plateSizeMm = 0;  ///< side of the square steel plate [mm]
-  std::string fillMethod;  ///< "place" (random non-overlapping placement) or "rain" (from the top face)
-  int fillCount = 0;       ///< seeds to generate
-  double rainRatePerS = 0; ///< seeds per second for "rain"
+  double plateSizeMm = 0;              ///< side of the square steel plate [mm]
+  std::string fillMethod;              ///< "place" (random non-overlapping placement) or "rain" (from the top face)
+  int fillCount = 0;                   ///< seeds to generate; with fillHeightMm, the most seeds the fill may use
+  std::optional<double> fillHeightMm;  ///< fill until the settled bed's level reaches this [mm]
+  double rainRatePerS = 0;             ///< seeds per second for "rain"
   unsigned randomSeed = 0;
-  double timeStepFraction = 0;          ///< of the Rayleigh step of the smallest sphere
-  std::optional<double> timeStepS;      ///< explicit step [s], overrides the fraction
-  std::string rollingModel;             ///< "type_a" (EDEM constant torque) or "type_c"
-  int threads = 0;                      ///< OpenMP threads, 0 = all cores
+  double timeStepFraction = 0;      ///< of the Rayleigh step of the smallest sphere
+  std::optional<double> timeStepS;  ///< explicit step [s], overrides the fraction
+  std::string rollingModel;         ///< "type_a" (EDEM constant torque) or "type_c"
+  int threads = 0;                  ///< OpenMP threads, 0 = all cores
   StageConfig settle, heapSettle;
-  double liftClearanceMm = 0;           ///< lift ends once the cylinder's rim is this far above the top seed
-  double windowLow = 0, windowHigh = 0; ///< fit window as fractions of heap height above the base
-  int azimuthSlices = 0;                ///< slices for the geometric angle
+  double liftClearanceMm = 0;            ///< lift ends once the cylinder's rim is this far above the top seed
+  double windowLow = 0, windowHigh = 0;  ///< fit window as fractions of heap height above the base
+  int azimuthSlices = 0;                 ///< slices for the geometric angle
   bool vtkSeries = false;
   double vtkIntervalS = 0;
   bool render = false;
@@ -74,7 +75,7 @@ const nlohmann::json& heapConfigDefaults();
 HeapConfig loadHeapConfig(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 
 /// The same from JSON already in memory; `origin` names it in messages, `baseDir` resolves paths.
-HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin,
-                           const std::filesystem::path& baseDir, const std::vector<std::string>& overrides = {});
+HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin, const std::filesystem::path& baseDir,
+                           const std::vector<std::string>& overrides = {});
 
 }  // namespace repose::cli

@@ -1,25 +1,24 @@
 #include "heap_test.h"
 
-#include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <optional>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
-#include <unordered_map>
 
 #include "atomic_file.h"
 #include "clump_template_io.h"
 #include "heap_angle.h"
 #include "image_output.h"
 #include "json_config.h"
+#include "particle_factory.h"
 #include "repose/dem/output.h"
 #include "repose/dem/seed_shape.h"
 #include "repose/dem/sphere_fill.h"
-#include "repose/dem/voxel_grid.h"
+#include "repose/dem/timestep.h"
 #include "repose/dem/world.h"
 #include "repose/image/heap_overlay.h"
 #include "repose/image/render_views.h"
@@ -35,7 +34,10 @@ using nlohmann::json;
 namespace {
 
 constexpr int kCheckEvery = 200;  // steps between stop checks and progress reports
-constexpr int kPlacementTries = 400;
+// The packing fraction the first batch of a fill to a height assumes: below a settled bed of
+// flat seeds (about 0.43 for the paper's), so that it stays under the height and later batches
+// top it up.
+constexpr double kFirstBatchPacking = 0.35;
 
 using Rng = std::unique_ptr<gsl_rng, decltype(&gsl_rng_free)>;
 
@@ -43,171 +45,11 @@ double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-// Uniformly distributed rotation (Shoemake 1992, "Uniform random rotations").
-Eigen::Quaterniond randomOrientation(gsl_rng* rng) {
-  const double u1 = gsl_rng_uniform(rng), u2 = gsl_rng_uniform(rng), u3 = gsl_rng_uniform(rng);
-  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
-  const double t2 = 2 * std::numbers::pi * u2, t3 = 2 * std::numbers::pi * u3;
-  return Eigen::Quaterniond(b * std::cos(t3), a * std::sin(t2), a * std::cos(t2), b * std::sin(t3)).normalized();
-}
-
-// Volume from the normal distribution, redrawn beyond mean ± truncate·SD.
-double drawVolume(gsl_rng* rng, const HeapConfig& c) {
-  for (;;) {
-    const double z = gsl_ran_ugaussian(rng);
-    if (std::abs(z) <= c.volumeTruncateSd) return (c.volumeMeanMm3 + z * c.volumeSdMm3) * 1e-9;
-  }
-}
-
-dem::ClumpShape scaledShape(const dem::ClumpShape& s, double k) {
-  dem::ClumpShape out = s;
-  for (auto& p : out.centres) p *= k;
-  for (auto& r : out.radii) r *= k;
-  return out;
-}
-
-double boundingRadius(const dem::ClumpShape& s) {
-  double b = 0;
-  for (std::size_t i = 0; i < s.radii.size(); ++i) b = std::max(b, s.centres[i].norm() + s.radii[i]);
-  return b;
-}
-
-// Spheres already placed, hashed on a uniform grid, for the non-overlap test of new seeds.
-class PlacementGrid {
- public:
-  explicit PlacementGrid(double cell) : cell_(cell) {}
-
-  bool overlaps(const Eigen::Vector3d& p, double r) const {
-    const auto k = key(p);
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = cells_.find(pack(k[0] + dx, k[1] + dy, k[2] + dz));
-          if (it == cells_.end()) continue;
-          for (const auto& [q, rq] : it->second)
-            if ((q - p).squaredNorm() < (r + rq) * (r + rq)) return true;
-        }
-    return false;
-  }
-  void add(const Eigen::Vector3d& p, double r) {
-    const auto k = key(p);
-    cells_[pack(k[0], k[1], k[2])].emplace_back(p, r);
-  }
-
- private:
-  std::array<long, 3> key(const Eigen::Vector3d& p) const {
-    return {static_cast<long>(std::floor(p.x() / cell_)), static_cast<long>(std::floor(p.y() / cell_)),
-            static_cast<long>(std::floor(p.z() / cell_))};
-  }
-  static long long pack(long x, long y, long z) {
-    return ((static_cast<long long>(x) & 0xfffff) << 40) | ((static_cast<long long>(y) & 0xfffff) << 20) |
-           (static_cast<long long>(z) & 0xfffff);
-  }
-  double cell_;
-  std::unordered_map<long long, std::vector<std::pair<Eigen::Vector3d, double>>> cells_;
-};
-
-// One seed to be created: its template (scaled to its drawn volume) and orientation.
-struct SeedDraw {
-  dem::ClumpTypeId type;
-  dem::ClumpShape shape;
-  Eigen::Quaterniond orientation;
-};
-
 struct Scene {
   dem::World world;
   dem::WallId cylinder = 0;
   double wallHeight = 0;  // of the simulated cylinder wall [m], ≥ the config's height
 };
-
-// The seed templates: one per seed, scaled so that the union of its spheres has the drawn volume.
-std::vector<SeedDraw> drawSeeds(dem::World& world, dem::MaterialId material, const dem::ClumpShape& base,
-                                const HeapConfig& c, gsl_rng* rng) {
-  const double minRadius = *std::min_element(base.radii.begin(), base.radii.end());
-  const double baseVolume = dem::measureClump(base, minRadius / 6).unionVolume;
-  std::vector<SeedDraw> seeds;
-  seeds.reserve(static_cast<std::size_t>(c.fillCount));
-  for (int i = 0; i < c.fillCount; ++i) {
-    const double k = std::cbrt(drawVolume(rng, c) / baseVolume);
-    auto shape = scaledShape(base, k);
-    const auto type = world.addClumpType(shape, material);
-    seeds.push_back({type, std::move(shape), randomOrientation(rng)});
-  }
-  return seeds;
-}
-
-// Random sequential placement without overlap, bottom up inside the cylinder: each seed tries
-// random positions in a thin band above the current floor; the floor rises when the band is full.
-double placeSeeds(dem::World& world, const std::vector<SeedDraw>& seeds, const HeapConfig& c, gsl_rng* rng) {
-  const double R = 0.5e-3 * c.cylinderDiameterMm;
-  double maxR = 0;
-  for (const auto& s : seeds)
-    for (double r : s.shape.radii) maxR = std::max(maxR, r);
-  PlacementGrid grid(2 * maxR);
-  double floor = 0, top = 0;
-  for (const auto& s : seeds) {
-    const double rb = boundingRadius(s.shape);
-    std::vector<Eigen::Vector3d> world_spheres(s.shape.radii.size());
-    for (bool placed = false; !placed;) {
-      for (int t = 0; t < kPlacementTries && !placed; ++t) {
-        const double rho = R * std::sqrt(gsl_rng_uniform(rng)), phi = 2 * std::numbers::pi * gsl_rng_uniform(rng);
-        const Eigen::Vector3d p(rho * std::cos(phi), rho * std::sin(phi), floor + rb * (1 + gsl_rng_uniform(rng)));
-        bool ok = true;
-        for (std::size_t i = 0; i < s.shape.radii.size() && ok; ++i) {
-          const Eigen::Vector3d q = p + s.orientation * s.shape.centres[i];
-          const double r = s.shape.radii[i];
-          ok = q.z() - r > 0 && std::hypot(q.x(), q.y()) + r < R && !grid.overlaps(q, r);
-          world_spheres[i] = q;
-        }
-        if (!ok) continue;
-        for (std::size_t i = 0; i < s.shape.radii.size(); ++i) {
-          grid.add(world_spheres[i], s.shape.radii[i]);
-          top = std::max(top, world_spheres[i].z() + s.shape.radii[i]);
-        }
-        world.addClump(s.type, dem::Pose{p, s.orientation});
-        placed = true;
-      }
-      if (!placed) floor += 0.25 * rb;
-    }
-  }
-  return top;
-}
-
-// The paper's particle factory: seeds appear one at a time at rest just under the cylinder's top
-// face, at random positions that overlap no sphere, `rate` per second, and fall. `step` advances
-// the simulation by a given time (and handles progress and interruption).
-void rainSeeds(dem::World& world, const std::vector<SeedDraw>& seeds, const HeapConfig& c, double wallHeight,
-               gsl_rng* rng, const std::function<bool(double)>& step) {
-  const double R = 0.5e-3 * c.cylinderDiameterMm, interval = 1 / c.rainRatePerS;
-  int waited = 0;
-  for (std::size_t n = 0; n < seeds.size();) {
-    const auto& s = seeds[n];
-    const double rb = boundingRadius(s.shape);
-    bool placed = false;
-    for (int t = 0; t < kPlacementTries && !placed && R > rb; ++t) {
-      const double rho = (R - rb) * std::sqrt(gsl_rng_uniform(rng)), phi = 2 * std::numbers::pi * gsl_rng_uniform(rng);
-      const Eigen::Vector3d p(rho * std::cos(phi), rho * std::sin(phi), wallHeight - rb);
-      bool free = true;
-      for (std::size_t i = 0; i < world.sphereCount() && free; ++i) {
-        const Eigen::Vector3d q = world.spherePosition(i);
-        if (q.z() + world.sphereRadius(i) < p.z() - rb) continue;
-        for (std::size_t k = 0; k < s.shape.radii.size() && free; ++k)
-          free = (p + s.orientation * s.shape.centres[k] - q).norm() >= s.shape.radii[k] + world.sphereRadius(i);
-      }
-      if (!free) continue;
-      world.addClump(s.type, dem::Pose{p, s.orientation});
-      placed = true;
-    }
-    if (placed) {
-      ++n;
-      waited = 0;
-    } else if (++waited > 2000) {
-      throw std::runtime_error("the particle factory found no room for seed " + std::to_string(n + 1) + " of " +
-                               std::to_string(seeds.size()) + " within 2000 intervals: the cylinder is full");
-    }
-    if (step(interval)) return;
-  }
-}
 
 double topOfSpheres(const dem::World& w) {
   double top = 0;
@@ -249,12 +91,13 @@ json renderAndMeasure(const std::vector<Eigen::Vector3d>& centres, const std::ve
   mo.fitTo = c.windowHigh;
   try {
     image::HeapRenderer renderer;
-    const auto m = image::measureViews(
-        renderer, spheres, ro, c.viewsDeg, mo, [&](double azimuth, const cv::Mat& render, const image::HeapMeasurement& hm) {
-          writeImageAtomically(viewImagePath(outDir / "heap.png", azimuth, true), render);
-          writeImageAtomically(viewImagePath(outDir / "heap.png", azimuth, true, "_overlay"),
-                               image::drawMeasurementOverlay(render, hm));
-        });
+    const auto m =
+        image::measureViews(renderer, spheres, ro, c.viewsDeg, mo,
+                            [&](double azimuth, const cv::Mat& render, const image::HeapMeasurement& hm) {
+                              writeImageAtomically(viewImagePath(outDir / "heap.png", azimuth, true), render);
+                              writeImageAtomically(viewImagePath(outDir / "heap.png", azimuth, true, "_overlay"),
+                                                   image::drawMeasurementOverlay(render, hm));
+                            });
     json j = viewsToJson(m);
     j["px_per_mm"] = c.pxPerMm;
     return j;
@@ -285,6 +128,9 @@ class HeapTest {
     if (ctl_.progress) ctl_.progress({stage, t, limit, kePerSeed(world)});
   }
   std::unique_ptr<Scene> build(const dem::ClumpShape& seed, json& fill);
+  void settleFill(dem::World& w);
+  // Fills to /fill/height_mm by settled batches; returns their number.
+  int placeToHeight(dem::World& w, SeedFactory& factory, gsl_rng* rng, double ceiling, std::optional<double>& level);
   // Adds a VTK frame when the series is on and its interval has passed.
   void frame(const dem::World& world) {
     if (!series_ || world.time() < nextFrame_) return;
@@ -306,26 +152,45 @@ class HeapTest {
 };
 
 std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, json& fill) {
+  const bool toHeight = c_.fillHeightMm.has_value();
   dem::WorldDef def;
   def.rayleighFraction = c_.timeStepFraction;
-  if (c_.timeStepS) def.timeStep = *c_.timeStepS;
+  if (c_.timeStepS) {
+    def.timeStep = *c_.timeStepS;
+  } else if (toHeight) {
+    // Seeds are drawn while the run steps, so the step is fixed first: from the smallest sphere
+    // the truncated volume distribution allows (a count fill uses the smallest one drawn).
+    def.timeStep = c_.timeStepFraction * dem::rayleighTimeStep(smallestSeedSphere(seed, c_), c_.seed.densityKgM3,
+                                                               c_.seed.shearModulusPa, c_.seed.poissonRatio);
+  }
   def.contact.rolling = c_.rollingModel;
   def.threads = ctl_.threads >= 0 ? ctl_.threads : c_.threads;
   auto scene = std::make_unique<Scene>(Scene{dem::World(def)});
   auto& w = scene->world;
   const auto seedMat = w.addMaterial({c_.seed.shearModulusPa, c_.seed.poissonRatio, c_.seed.densityKgM3});
   const auto steelMat = w.addMaterial({c_.steel.shearModulusPa, c_.steel.poissonRatio, c_.steel.densityKgM3});
-  w.setPairProperties(seedMat, seedMat, {c_.seedSeed.restitution, c_.seedSeed.staticFriction, c_.seedSeed.rollingFriction});
+  w.setPairProperties(seedMat, seedMat,
+                      {c_.seedSeed.restitution, c_.seedSeed.staticFriction, c_.seedSeed.rollingFriction});
   w.setPairProperties(seedMat, steelMat,
                       {c_.seedSteel.restitution, c_.seedSteel.staticFriction, c_.seedSteel.rollingFriction});
 
   Rng rng(gsl_rng_alloc(gsl_rng_mt19937), &gsl_rng_free);
   gsl_rng_set(rng.get(), c_.randomSeed);
   const auto start = std::chrono::steady_clock::now();
-  const auto seeds = drawSeeds(w, seedMat, seed, c_, rng.get());
+  SeedFactory factory(w, seedMat, seed, c_);
+  // A count fill draws every seed first (all clump types exist before the first step); a fill to a
+  // height draws them as it goes, from the same generator.
+  std::vector<SeedDraw> seeds;
+  if (!toHeight)
+    for (int i = 0; i < c_.fillCount; ++i) seeds.push_back(factory.draw(rng.get()));
   double columnTop = 0;
-  if (c_.fillMethod == "place") {
-    columnTop = placeSeeds(w, seeds, c_, rng.get());
+  if (c_.fillMethod == "place" && !toHeight) {
+    double maxR = 0;
+    for (const auto& s : seeds)
+      for (double r : s.shape.radii) maxR = std::max(maxR, r);
+    SeedPlacer placer(c_, maxR);
+    for (const auto& s : seeds) placer.place(w, s, rng.get());
+    columnTop = placer.top();
     // The wall is as tall as the loose column it holds; the test's cylinder height is what the
     // settled bed must stay under (checked after settling).
     scene->wallHeight = std::max(1e-3 * c_.cylinderHeightMm, columnTop + 0.01);
@@ -333,20 +198,70 @@ std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, json& fill) 
     scene->wallHeight = 1e-3 * c_.cylinderHeightMm;
   }
   w.addPlane({Eigen::Vector3d::Zero(), {0, 0, 1}, steelMat, Eigen::Vector3d::Zero()});
-  scene->cylinder = w.addCylinder({Eigen::Vector3d::Zero(), 0.5e-3 * c_.cylinderDiameterMm, scene->wallHeight,
-                                   steelMat, Eigen::Vector3d::Zero()});
+  scene->cylinder = w.addCylinder(
+      {Eigen::Vector3d::Zero(), 0.5e-3 * c_.cylinderDiameterMm, scene->wallHeight, steelMat, Eigen::Vector3d::Zero()});
+  const double cylinderRadius = 0.5e-3 * c_.cylinderDiameterMm;
+  std::optional<double> level;
+  int batches = 0;
   if (c_.fillMethod == "rain") {
-    rainSeeds(w, seeds, c_, scene->wallHeight, rng.get(), [&](double dt) {
+    std::size_t taken = 0;
+    auto next = [&](SeedDraw& s) {
+      if (toHeight) {
+        if (w.bodyCount() >= static_cast<std::size_t>(c_.fillCount)) return false;
+        s = factory.draw(rng.get());
+        return true;
+      }
+      if (taken == seeds.size()) return false;
+      s = seeds[taken++];
+      return true;
+    };
+    // Filled once the seeds at rest, plus those still falling at the bed's seeds per height, reach
+    // the height; a seed counts as at rest below the factory's spawn zone and slower than 0.1 m/s.
+    const double H = toHeight ? 1e-3 * *c_.fillHeightMm : 0;
+    const double spawnZone = scene->wallHeight - 2 * factory.largestBoundingRadius();
+    auto filled = [&] {
+      if (!toHeight) return false;
+      std::vector<char> resting(w.bodyCount());
+      std::size_t n = 0;
+      for (std::size_t b = 0; b < w.bodyCount(); ++b)
+        if (w.bodyVelocity(b).norm() < 0.1 && w.bodyCentreOfMass(b).z() < spawnZone) resting[b] = 1, ++n;
+      const double h = bedLevel(w, cylinderRadius, [&](std::size_t i) { return resting[w.sphereBody(i)] != 0; });
+      // A few seeds on the floor say little about the bed's seeds per height: wait for a quarter.
+      if (n < 10 || h < 0.25 * H) return false;
+      return h * static_cast<double>(w.bodyCount()) / static_cast<double>(n) >= H;
+    };
+    const double expected = toHeight ? 0 : static_cast<double>(c_.fillCount) / c_.rainRatePerS;
+    auto step = [&](double dt) {
       w.runUntil(
           [&](const dem::World& world) {
             frame(world);
-            report(world, "fill", world.time(), static_cast<double>(c_.fillCount) / c_.rainRatePerS);
+            report(world, "fill", world.time(), std::max(expected, world.time()));
             return interrupted();
           },
           dt, kCheckEvery);
       return interrupted();
-    });
+    };
+    rainSeeds(w, next, c_, scene->wallHeight, rng.get(), step, filled);
+    // A loose bed predicts too few seeds per height: once it has settled, rain again on its level
+    // until the settled level reaches the height (or the count is used up).
+    while (toHeight && !interrupted()) {
+      settleFill(w);
+      if (interrupted()) break;
+      ++batches;
+      level = bedLevel(w, cylinderRadius);
+      if (*level >= H || w.bodyCount() >= static_cast<std::size_t>(c_.fillCount)) break;
+      rainSeeds(w, next, c_, scene->wallHeight, rng.get(), step, filled);
+    }
     columnTop = topOfSpheres(w);
+  } else if (toHeight) {
+    batches = placeToHeight(w, factory, rng.get(), scene->wallHeight, level);
+    columnTop = topOfSpheres(w);
+  }
+  if (toHeight && level && !interrupted()) {
+    if (w.bodyCount() >= static_cast<std::size_t>(c_.fillCount) && *level < 1e-3 * *c_.fillHeightMm)
+      warnings_.push_back("/fill/height_mm: all " + std::to_string(c_.fillCount) +
+                          " seeds of /fill/count fill the cylinder to only " + std::to_string(1e3 * *level) +
+                          " mm; raise /fill/count");
   }
   double volume = 0;
   for (std::size_t b = 0; b < w.bodyCount(); ++b) volume += w.bodyMass(b) / c_.seed.densityKgM3;
@@ -354,13 +269,69 @@ std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, json& fill) 
           {"seeds", w.bodyCount()},
           {"spheres", w.sphereCount()},
           {"spheres_per_seed", seed.radii.size()},
-          {"mean_seed_volume_mm3", 1e9 * volume / static_cast<double>(w.bodyCount())},
+          {"mean_seed_volume_mm3", w.bodyCount() ? 1e9 * volume / static_cast<double>(w.bodyCount()) : 0.0},
           {"column_top_mm", 1e3 * columnTop},
           {"cylinder_wall_height_mm", 1e3 * scene->wallHeight},
           {"wall_s", seconds(start)},
           {"simulated_s", scene->world.time()},
           {"steps", scene->world.stepCount()}};
+  if (toHeight) {
+    fill["height_mm"] = *c_.fillHeightMm;
+    fill["batches"] = batches;
+    fill["level_mm"] = level ? json(1e3 * *level) : json();
+  }
   return scene;
+}
+
+// Lets a fill come to rest by the settle stage's criterion (between the batches of a fill to a height).
+void HeapTest::settleFill(dem::World& w) {
+  const double t0 = w.time();
+  w.runUntil(
+      [&](const dem::World& world) {
+        const double t = world.time() - t0;
+        frame(world);
+        report(world, "fill", t, c_.settle.maxTimeS);
+        return interrupted() || (t >= c_.settle.minTimeS && kePerSeed(world) < c_.settle.keThresholdJ);
+      },
+      c_.settle.maxTimeS, kCheckEvery);
+}
+
+// Fills to the config's height by batches: each is placed above the bed and settled (the settle
+// stage's criterion), then the bed's level sets the next batch from the seeds per height so far.
+// Returns the number of batches; `level` is
+// the last settled level.
+int HeapTest::placeToHeight(dem::World& w, SeedFactory& factory, gsl_rng* rng, double ceiling,
+                            std::optional<double>& level) {
+  const double R = 0.5e-3 * c_.cylinderDiameterMm, H = 1e-3 * *c_.fillHeightMm;
+  const double meanVolume = 1e-9 * c_.volumeMeanMm3;
+  SeedPlacer placer(c_, factory.largestRadius());
+  std::optional<SeedDraw> pending;  // drawn but not yet placed: the ceiling stopped its batch
+  double h = 0;
+  int batches = 0;
+  auto batch = static_cast<long>(std::ceil(kFirstBatchPacking * std::numbers::pi * R * R * H / meanVolume));
+  while (w.bodyCount() < static_cast<std::size_t>(c_.fillCount)) {
+    ++batches;
+    placer.startAbove(w, std::max(0.0, h - 2 * factory.largestBoundingRadius()));
+    long placed = 0;
+    for (; placed < batch && w.bodyCount() < static_cast<std::size_t>(c_.fillCount); ++placed) {
+      if (!pending) pending = factory.draw(rng);
+      if (!placer.place(w, *pending, rng, ceiling)) break;
+      pending.reset();
+    }
+    if (placed == 0) {
+      warnings_.push_back("/fill/height_mm: the cylinder holds no more seeds; its bed stays at " +
+                          std::to_string(1e3 * h) + " mm");
+      return batches;
+    }
+    settleFill(w);
+    if (interrupted()) return batches;
+    h = bedLevel(w, R);
+    level = h;
+    if (h >= H) break;
+    const double perSeed = h / static_cast<double>(w.bodyCount());
+    batch = perSeed > 0 ? std::max(1L, static_cast<long>(std::ceil((H - h) / perSeed))) : batch;
+  }
+  return batches;
 }
 
 StageRun HeapTest::restStage(const std::string& name, const StageConfig& s) {
@@ -471,6 +442,7 @@ json HeapTest::run() {
       finishStage(restStage("settle", c_.settle));
       const double bed = topOfSpheres(scene_->world);
       result_["bed_height_mm"] = 1e3 * bed;
+      result_["bed_level_mm"] = 1e3 * bedLevel(scene_->world, 0.5e-3 * c_.cylinderDiameterMm);
       if (bed > 1e-3 * c_.cylinderHeightMm)
         warnings_.push_back("the settled bed (" + std::to_string(1e3 * bed) + " mm) is higher than the cylinder (" +
                             std::to_string(c_.cylinderHeightMm) + " mm): fewer seeds would fill it");
@@ -505,7 +477,8 @@ json HeapTest::run() {
     writeResult(false);
     throw std::runtime_error(result_["error"].get<std::string>() + "; final state in " + ctl_.outDir.string());
   }
-  if (c_.render && !c_.viewsDeg.empty()) result_["image"] = renderAndMeasure(centres, radii, c_, ctl_.outDir, warnings_);
+  if (c_.render && !c_.viewsDeg.empty())
+    result_["image"] = renderAndMeasure(centres, radii, c_, ctl_.outDir, warnings_);
   result_["spheres"] = w.sphereCount();
   result_["seeds"] = w.bodyCount();
   result_["simulated_s"] = w.time();
@@ -530,6 +503,8 @@ dem::ClumpShape seedShapeFor(const HeapConfig& c) {
   return dem::fillSpheres(dem::voxeliseSeed(def, 64), fill).shape;
 }
 
-json runHeapTest(const HeapConfig& config, const HeapRunControl& control) { return HeapTest(config, control).run(); }
+json runHeapTest(const HeapConfig& config, const HeapRunControl& control) {
+  return HeapTest(config, control).run();
+}
 
 }  // namespace repose::cli

@@ -217,3 +217,52 @@ TEST_CASE("simulate: a bad rain rate or fill method stops before any work") {
   CHECK_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
 }
+
+namespace {
+
+// A tiny heap filled to a height instead of a count; returns its result.
+json fillToHeight(const fs::path& dir, const std::string& method, double heightMm, int count) {
+  const auto cfg = tinyConfig(dir, {{"fill", {{"method", method}, {"count", count}, {"height_mm", heightMm}}}});
+  const auto out =
+      dir / ("out-" + method + "-" + std::to_string(static_cast<int>(heightMm)) + "-" + std::to_string(count));
+  const auto r = runRepose("simulate '" + cfg.string() + "' --out '" + out.string() + "' --threads 1 --json");
+  REQUIRE_MESSAGE(r.exitCode == 0, r.err);
+  return json::parse(r.out);
+}
+
+}  // namespace
+
+TEST_CASE("simulate: a fill to a height stops at the height, not the count, placed or rained") {
+  const auto dir = scratch("height");
+  // A settled seed is about 4 mm thick: the level lands within one seed of the height.
+  const json low = fillToHeight(dir, "place", 40, 400);
+  CHECK(low["complete"] == true);
+  CHECK(low["fill"]["height_mm"] == 40.0);
+  CHECK(low["fill"]["batches"].get<int>() >= 2);  // the first batch stays under the height
+  CHECK(low["seeds"].get<int>() < 400);
+  CHECK(std::abs(low["bed_level_mm"].get<double>() - 40) < 4);
+  const json high = fillToHeight(dir, "place", 55, 400);
+  CHECK(std::abs(high["bed_level_mm"].get<double>() - 55) < 4);
+  CHECK(high["seeds"].get<int>() > low["seeds"].get<int>());
+  const json rain = fillToHeight(dir, "rain", 40, 400);
+  CHECK(rain["fill"]["method"] == "rain");
+  CHECK(rain["seeds"].get<int>() < 400);
+  CHECK(std::abs(rain["bed_level_mm"].get<double>() - 40) < 4);
+  fs::remove_all(dir);
+}
+
+TEST_CASE(
+    "simulate: a fill to a height that its count cannot reach says so, and a height above the cylinder is refused") {
+  const auto dir = scratch("heightcap");
+  const json capped = fillToHeight(dir, "place", 40, 100);
+  CHECK(capped["seeds"] == 100);
+  CHECK(capped["bed_level_mm"].get<double>() < 40);
+  REQUIRE(capped["warnings"].size() >= 1);
+  CHECK(capped["warnings"][0].get<std::string>().find("/fill/height_mm: all 100 seeds") != std::string::npos);
+  const auto cfg = tinyConfig(dir, {{"fill", {{"height_mm", 210}}}});
+  const auto r = runRepose("simulate '" + cfg.string() + "' --out '" + (dir / "out").string() + "'");
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.find("/fill/height_mm = 210: must be below /cylinder/height_mm (210.0 mm)") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
