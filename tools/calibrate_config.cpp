@@ -26,9 +26,9 @@ const json& calibrateDefaults() {
     "factors": null,
     "seed_key": "/fill/random_seed",
     "base_seed": 1,
-    "screening": {"skip": false, "runs": 12, "center_points": 1, "alpha": 0.05, "significant": null},
-    "ascent": {"skip": false, "steps": 5, "best": null},
-    "surface": {"skip": false, "design": "grid", "center_points": 0, "ranges": null},
+    "screening": {"skip": false, "runs": 12, "center_points": 1, "replicates": 1, "alpha": 0.05, "significant": null},
+    "ascent": {"skip": false, "steps": 5, "replicates": 1, "best": null},
+    "surface": {"skip": false, "design": "grid", "center_points": 0, "replicates": 1, "ranges": null},
     "solve": {"closest_to": {}},
     "verification": {"skip": false, "repeats": 5, "first_seed": 1001, "alpha": 0.05, "point": null,
                      "render": null},
@@ -150,6 +150,21 @@ CalibrateConfig loadCalibrateConfig(const fs::path& file) {
   if (!c.simulation.contains(json::json_pointer(c.seedKey)))
     bad(file, "/seed_key", "'" + c.seedKey + "' is not a heap-config key");
   c.baseSeed = j["base_seed"].get<unsigned>();
+  if (j["verification"]["repeats"].get<int>() < 2) bad(file, "/verification/repeats", "must be >= 2");
+  // Replicate fills of the design points use seeds base_seed, base_seed + 1, …
+  unsigned replicates = 1;
+  for (const char* stage : {"screening", "ascent", "surface"}) {
+    const json& r = j[stage]["replicates"];
+    if (!r.is_number_integer() || r.get<int>() < 1)
+      bad(file, std::string("/") + stage + "/replicates", "must be an integer >= 1, got " + r.dump());
+    replicates = std::max(replicates, r.get<unsigned>());
+  }
+  const unsigned firstVerification = j["verification"]["first_seed"].get<unsigned>();
+  if (!j["verification"]["skip"].get<bool>() && firstVerification < c.baseSeed + replicates &&
+      firstVerification + j["verification"]["repeats"].get<unsigned>() > c.baseSeed)
+    bad(file, "/verification/first_seed",
+        "the verification seeds overlap the design seeds " + std::to_string(c.baseSeed) + "…" +
+            std::to_string(c.baseSeed + replicates - 1) + " (base_seed and the stages' replicates)");
   c.screening = j["screening"];
   c.ascent = j["ascent"];
   c.surface = j["surface"];
@@ -159,7 +174,6 @@ CalibrateConfig loadCalibrateConfig(const fs::path& file) {
   const std::string onFailure = j["on_failure"];
   if (onFailure != "stop" && onFailure != "continue") bad(file, "/on_failure", "must be \"stop\" or \"continue\"");
   c.stopOnFailure = onFailure == "stop";
-  if (c.verification["repeats"].get<int>() < 2) bad(file, "/verification/repeats", "must be >= 2");
   checkResponse(c, file);
   return c;
 }

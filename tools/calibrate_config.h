@@ -27,7 +27,7 @@ struct CalibrateConfig {
   std::string response;                   ///< "geometric" (result.json geometric/mean_deg) or "image"
   std::vector<CalibrationFactor> factors;
   std::string seedKey;    ///< JSON pointer of the run's random seed
-  unsigned baseSeed = 1;  ///< the design runs' common seed (common random numbers)
+  unsigned baseSeed = 1;  ///< the design runs' first common seed (common random numbers)
   nlohmann::json screening, ascent, surface, solve, verification, executor;
   bool stopOnFailure = true;  ///< "on_failure": "stop" | "continue"
   nlohmann::json json;        ///< the whole config after defaults, for the report

@@ -17,10 +17,10 @@ json number(double v) {
 
 }  // namespace
 
-json designJson(const std::vector<doe::Factor>& factors, const doe::Matrix& actual, const std::vector<double>& y) {
+json designJson(const std::vector<doe::Factor>& factors, const std::vector<DesignPoint>& points) {
   json names = json::array(), runs = json::array();
   for (const auto& f : factors) names.push_back(f.name);
-  for (std::size_t i = 0; i < actual.size(); ++i) runs.push_back({{"x", actual[i]}, {"y", y[i]}});
+  for (const auto& p : points) runs.push_back({{"x", p.x}, {"y", p.mean()}, {"values", p.values}, {"seeds", p.seeds}});
   return {{"factors", names}, {"runs", runs}};
 }
 

@@ -12,9 +12,9 @@
 // The calibration report's JSON form of each stage's numbers (docs/CALIBRATE.md).
 namespace repose::cli {
 
-/// {"factors": [names], "runs": [{"x": [actual values], "y": angle}]}.
-nlohmann::json designJson(const std::vector<doe::Factor>& factors, const doe::Matrix& actual,
-                          const std::vector<double>& y);
+/// {"factors": [names], "runs": [{"x": [actual values], "y": mean angle, "values": [angle per
+/// replicate], "seeds": [fill seed per replicate]}]}, one entry per design point.
+nlohmann::json designJson(const std::vector<doe::Factor>& factors, const std::vector<DesignPoint>& points);
 /// analysisJson (coefficients, coefficients_actual, anova, fit, effects) is in doe_json.h.
 nlohmann::json targetJson(const TargetSample& t);
 /// {mean_deg, sd_deg, target_deg, target_sd_deg, target_n, F, p_F, p_F_two_sided, t, df, p_t, ...}.

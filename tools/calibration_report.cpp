@@ -39,12 +39,21 @@ std::string pValue(const json& v) {
 Table designTable(const std::string& title, const json& design, const std::string& first = "run") {
   Table t{title, {first}, {}};
   for (const auto& f : design["factors"]) t.header.push_back(f.get<std::string>());
-  t.header.push_back("angle [deg]");
+  // With replicate fills the angle is their mean, and the fills are listed beside it.
+  const bool replicated = std::any_of(design["runs"].begin(), design["runs"].end(),
+                                      [](const json& r) { return r.value("values", json::array()).size() > 1; });
+  t.header.push_back(replicated ? "mean angle [deg]" : "angle [deg]");
+  if (replicated) t.header.push_back("replicate fills [deg]");
   int i = 1;
   for (const auto& r : design["runs"]) {
     std::vector<std::string> row{std::to_string(i++)};
     for (const auto& x : r["x"]) row.push_back(num(x));
     row.push_back(num(r["y"], "%.2f"));
+    if (replicated) {
+      std::string fills;
+      for (const auto& v : r["values"]) fills += (fills.empty() ? "" : ", ") + num(v, "%.2f");
+      row.push_back(fills);
+    }
     t.rows.push_back(row);
   }
   return t;

@@ -24,6 +24,12 @@ std::vector<std::string> namesOf(const std::vector<doe::Factor>& factors) {
 
 }  // namespace
 
+double DesignPoint::mean() const {
+  double sum = 0;
+  for (const double v : values) sum += v;
+  return values.empty() ? std::numeric_limits<double>::quiet_NaN() : sum / static_cast<double>(values.size());
+}
+
 doe::Matrix screeningDesign(const std::vector<doe::Factor>& factors, std::size_t runs, std::size_t centrePoints) {
   return doe::decode(doe::withCentrePoints(doe::plackettBurman(runs, factors.size()), centrePoints), factors);
 }

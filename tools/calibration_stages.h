@@ -72,6 +72,23 @@ struct SurfaceAnalysis {
 SurfaceAnalysis analyzeSurface(const std::vector<doe::Factor>& surface, const doe::Matrix& actual,
                                const std::vector<double>& y, double target, const SolveRule& rule);
 
+/// One design point's finished runs: its fills (seeds) and their responses.
+struct DesignPoint {
+  std::vector<double> x;        ///< the point in the stage's factors (actual units)
+  std::vector<double> values;   ///< the responses of its finished runs [deg], one per replicate fill
+  std::vector<unsigned> seeds;  ///< their fill seeds
+  double mean() const;          ///< over the replicates
+};
+
+/// A design stage's results: per point (for the tables and the ascent's choice) and per run
+/// (the fits use every replicate, so that their residual holds the pure error).
+struct DesignRuns {
+  std::vector<DesignPoint> points;                       ///< points with at least one finished run
+  std::vector<std::optional<std::size_t>> indexOfPoint;  ///< design row → index into points
+  doe::Matrix runRows;                                   ///< every finished run's point
+  std::vector<double> runValues;                         ///< and its response
+};
+
 /// The physical measurement the calibration aims at.
 struct TargetSample {
   double mean = 0;             ///< [deg]

@@ -136,22 +136,31 @@ class Calibration {
     return y;
   }
 
-  // Runs a design stage (every factor given, the common seed) and keeps the rows and responses
-  // of the runs that finished.
-  std::vector<std::optional<double>> runDesign(const std::string& stage, const doe::Matrix& design, doe::Matrix& rows,
-                                               std::vector<double>& values) {
+  // Runs a design stage: every design point (all factors given) with each of the stage's
+  // replicate fills (seeds base_seed, base_seed + 1, …).
+  // `coords` are the points in the coordinates the stage's model uses (the design's own factors).
+  DesignRuns runDesign(const std::string& stage, const doe::Matrix& design, const doe::Matrix& coords) {
     std::vector<json> points;
-    for (const auto& row : design) points.push_back(pointConfig(c_, row, c_.baseSeed));
+    std::vector<unsigned> seeds;
+    const unsigned replicates = c_.json[stage]["replicates"].get<unsigned>();
+    for (unsigned r = 0; r < replicates; ++r) seeds.push_back(c_.baseSeed + r);
+    for (const auto& row : design)
+      for (const unsigned seed : seeds) points.push_back(pointConfig(c_, row, seed));
     const auto y = runStage(stage, points);
-    keepFinished(design, y, rows, values);
-    return y;
-  }
-
-  // The design rows and responses of the runs that finished.
-  static void keepFinished(const doe::Matrix& design, const std::vector<std::optional<double>>& y, doe::Matrix& rows,
-                           std::vector<double>& values) {
-    for (std::size_t i = 0; i < y.size(); ++i)
-      if (y[i]) rows.push_back(design[i]), values.push_back(*y[i]);
+    DesignRuns d;
+    for (std::size_t i = 0; i < design.size(); ++i) {
+      DesignPoint p{coords[i], {}, {}};
+      for (std::size_t r = 0; r < seeds.size(); ++r)
+        if (const auto& v = y[i * seeds.size() + r]) {
+          p.values.push_back(*v);
+          p.seeds.push_back(seeds[r]);
+          d.runRows.push_back(coords[i]);
+          d.runValues.push_back(*v);
+        }
+      d.indexOfPoint.push_back(p.values.empty() ? std::nullopt : std::optional<std::size_t>(d.points.size()));
+      if (!p.values.empty()) d.points.push_back(std::move(p));
+    }
+    return d;
   }
 
   std::vector<doe::Factor> factors() const {
@@ -190,13 +199,11 @@ class Calibration {
       return significant;
     }
     const auto design = screeningDesign(factors(), s["runs"].get<std::size_t>(), s["center_points"].get<std::size_t>());
-    doe::Matrix rows;
-    std::vector<double> values;
-    runDesign("screening", design, rows, values);
-    const auto a = analyzeScreening(factors(), rows, values, s["alpha"].get<double>());
+    const auto runs = runDesign("screening", design, design);
+    const auto a = analyzeScreening(factors(), runs.runRows, runs.runValues, s["alpha"].get<double>());
     json names = json::array();
     for (const auto i : a.significant) names.push_back(c_.factors[i].factor.name);
-    report_["screening"] = {{"design", designJson(factors(), rows, values)},
+    report_["screening"] = {{"design", designJson(factors(), runs.points)},
                             {"analysis", analysisJson(a.analysis)},
                             {"alpha", s["alpha"]},
                             {"significant", names}};
@@ -224,14 +231,14 @@ class Calibration {
     if (c_.ascent["skip"].get<bool>())
       throw std::runtime_error("/ascent/skip: give /surface/ranges when skipping the ascent");
     const auto path = ascentPath(factors(), significant, c_.ascent["steps"].get<std::size_t>());
-    doe::Matrix rows;
-    std::vector<double> values;
-    const auto y = runDesign("ascent", path, rows, values);
-    const auto choice = chooseAscentStep(values, c_.target.mean);
-    std::size_t best = 0;  // the chosen row's index in the full path
-    for (std::size_t i = 0, k = 0; i < y.size(); ++i)
-      if (y[i] && k++ == choice.best) best = i;
-    report_["ascent"] = {{"design", designJson(factors(), rows, values)},
+    const auto runs = runDesign("ascent", path, path);
+    std::vector<double> means;
+    for (const auto& p : runs.points) means.push_back(p.mean());
+    const auto choice = chooseAscentStep(means, c_.target.mean);
+    std::size_t best = 0;  // the chosen point's index in the full path
+    for (std::size_t i = 0; i < path.size(); ++i)
+      if (runs.indexOfPoint[i] == choice.best) best = i;
+    report_["ascent"] = {{"design", designJson(factors(), runs.points)},
                          {"relative_error_pct", choice.relativeErrorPct},
                          {"best_step", best + 1}};
     return surfaceFactors(factors(), significant, path, best);
@@ -249,26 +256,21 @@ class Calibration {
       return chosen;
     }
     const auto local = surfaceDesign(box, s["design"], s["center_points"].get<std::size_t>());
-    std::vector<json> points;
     doe::Matrix full;
     for (const auto& row : local) {
       auto values = centres();
       for (std::size_t k = 0; k < significant.size(); ++k) values[significant[k]] = row[k];
       full.push_back(values);
-      points.push_back(pointConfig(c_, values, c_.baseSeed));
     }
-    const auto y = runStage("surface", points);
-    doe::Matrix rows;
-    std::vector<double> values;
-    keepFinished(local, y, rows, values);
+    const auto runs = runDesign("surface", full, local);
     SolveRule rule;
     for (const auto& f : box)
       rule.closestTo.push_back(c_.solve["closest_to"].contains(f.name)
                                    ? std::optional<double>(c_.solve["closest_to"][f.name].get<double>())
                                    : std::nullopt);
-    const auto a = analyzeSurface(box, rows, values, c_.target.mean, rule);
+    const auto a = analyzeSurface(box, runs.runRows, runs.runValues, c_.target.mean, rule);
     for (std::size_t k = 0; k < significant.size(); ++k) chosen[significant[k]] = a.chosen[k];
-    report_["surface"] = {{"design", designJson(box, rows, values)},
+    report_["surface"] = {{"design", designJson(box, runs.points)},
                           {"analysis", analysisJson(a.analysis)},
                           {"target_curve", a.curve},
                           {"chosen", a.chosen},

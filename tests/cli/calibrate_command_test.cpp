@@ -4,12 +4,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <thread>
+#include <vector>
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -68,7 +72,7 @@ std::map<std::string, fs::file_time_type> finishedRuns(const fs::path& workdir) 
 
 }  // namespace
 
-TEST_CASE("calibrate: --plan writes the next stage's manifest; run-point runs one point once") {
+TEST_CASE("calibrate: --plan writes the next stage's manifest, run-point runs one point once") {
   const auto dir = freshDir("plan");
   const auto config = writeConfig(dir, tinyCalibration());
   const auto work = dir / "work";
@@ -211,5 +215,52 @@ TEST_CASE("calibrate: a stage through a real single-node Slurm (--executor slurm
   CHECK(report["ascent"]["skipped"] == true);
   CHECK(fs::exists(work / "slurm" / "verification.sbatch"));
   CHECK(finishedRuns(work).size() == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("calibrate: replicate fills run each design point once per seed, and the ascent picks on their mean") {
+  const auto dir = freshDir("replicates");
+  auto c = tinyCalibration();
+  c["ascent"]["replicates"] = 2;
+  const auto workdir = dir / "w";
+  const auto r =
+      runRepose("calibrate '" + writeConfig(dir, c).string() + "' --workdir '" + workdir.string() + "' --json");
+  REQUIRE_MESSAGE(r.exitCode == 0, r.err);
+  const json report = json::parse(r.out);
+  const auto& runs = report["ascent"]["design"]["runs"];
+  REQUIRE(runs.size() == 3);
+  std::vector<double> errors;
+  for (const auto& p : runs) {
+    REQUIRE(p["values"].size() == 2);
+    CHECK(p["seeds"] == json::array({1, 2}));
+    CHECK(p["values"][0] != p["values"][1]);  // two fills, two heaps
+    const double mean = 0.5 * (p["values"][0].get<double>() + p["values"][1].get<double>());
+    CHECK(p["y"].get<double>() == doctest::Approx(mean));
+    errors.push_back(std::abs(mean - 20.0) / 20.0 * 100);
+  }
+  const auto best = std::min_element(errors.begin(), errors.end()) - errors.begin();
+  CHECK(report["ascent"]["best_step"] == best + 1);
+  CHECK(finishedRuns(workdir).size() == 3 * 2 + 2);  // 3 steps × 2 fills, 2 verification repeats
+  std::ifstream md(workdir / "report.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  CHECK(text.find("replicate fills [deg]") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("calibrate: bad replicates, or verification seeds among the design seeds, name the key") {
+  const auto dir = freshDir("badreplicates");
+  auto c = tinyCalibration();
+  c["surface"]["replicates"] = 0;
+  auto r = runRepose("calibrate '" + writeConfig(dir, c).string() + "' --workdir '" + (dir / "w").string() + "'");
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.find("/surface/replicates: must be an integer >= 1, got 0") != std::string::npos);
+  c = tinyCalibration();
+  c["ascent"]["replicates"] = 3;
+  c["verification"]["first_seed"] = 2;
+  r = runRepose("calibrate '" + writeConfig(dir, c).string() + "' --workdir '" + (dir / "w").string() + "'");
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.find("/verification/first_seed: the verification seeds overlap the design seeds 1…3") !=
+        std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "w" / "runs"));
   fs::remove_all(dir);
 }

@@ -37,7 +37,7 @@ TEST_CASE("repose design pb --runs 12 --center 1 prints Table 8's design as CSV"
   for (const char* f : {"A", "B", "C", "D"}) CHECK(got.numbers(f) == paper.numbers(f));
 }
 
-TEST_CASE("repose design: a seed randomises the run order reproducibly; levels give actual settings") {
+TEST_CASE("repose design: a seed randomises the run order reproducibly, levels give actual settings") {
   const auto a = runRepose("design pb --runs 12 -k 4 --center 1 --seed 5");
   const auto b = runRepose("design pb --runs 12 -k 4 --center 1 --seed 5");
   REQUIRE(a.exitCode == 0);

@@ -149,7 +149,7 @@ TEST_CASE("Latin hypercube: one point per stratum per factor, reproducible from 
   CHECK(doe::latinHypercube(10, 3, 43) != d);
 }
 
-TEST_CASE("random run order is a permutation fixed by the seed; step paths as in Table 10") {
+TEST_CASE("random run order is a permutation fixed by the seed, step paths as in Table 10") {
   const auto o = doe::randomRunOrder(13, 7);
   std::vector<std::size_t> sorted = o;
   std::sort(sorted.begin(), sorted.end());

@@ -81,7 +81,7 @@ TEST_CASE("Eq. 19: the Y = 19.54 target curve within the bounds passes by A = 0.
   CHECK(std::abs(m.predict({0.34, 0.02}) - 19.54) < 0.05);
 }
 
-TEST_CASE("target curve: none inside the bounds when the target is out of reach; bad bounds are errors") {
+TEST_CASE("target curve: none inside the bounds when the target is out of reach, bad bounds are errors") {
   const auto m = table11Model("SH361");
   CHECK(doe::targetCurve(m, 100, {{0.27, 0.402}, {0.0, 0.08}}).pointCount() == 0);
   CHECK_THROWS_WITH_AS(doe::targetCurve(m, 19.54, {{0.3, 0.2}, {0.0, 0.08}}), "bounds of A: low must be below high",

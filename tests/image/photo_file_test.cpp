@@ -32,7 +32,7 @@ std::string errorOf(const std::filesystem::path& p) {
 
 }  // namespace
 
-TEST_CASE("photo file: PNG and JPEG read back; bad files give one clear error each") {
+TEST_CASE("photo file: PNG and JPEG read back, bad files give one clear error each") {
   const auto dir = scratchDir();
   cv::Mat img(60, 80, CV_8UC3, cv::Scalar(10, 120, 230));
   std::vector<unsigned char> png, jpg;
