@@ -29,9 +29,9 @@ const json& calibrateDefaults() {
     "screening": {"skip": false, "runs": 12, "center_points": 1, "replicates": 1, "alpha": 0.05, "significant": null},
     "ascent": {"skip": false, "steps": 5, "replicates": 1, "best": null},
     "surface": {"skip": false, "design": "grid", "center_points": 0, "replicates": 1, "ranges": null},
-    "solve": {"closest_to": {}},
+    "solve": {"closest_to": null},
     "verification": {"skip": false, "repeats": 5, "first_seed": 1001, "alpha": 0.05, "point": null,
-                     "render": null},
+                     "render": null, "rounds": 1, "tolerance_pct": 2.0},
     "on_failure": "stop",
     "executor": {"kind": "local", "jobs": 1, "threads_per_run": 1, "slurm_partition": ""}
   })");
@@ -159,9 +159,15 @@ CalibrateConfig loadCalibrateConfig(const fs::path& file) {
       bad(file, std::string("/") + stage + "/replicates", "must be an integer >= 1, got " + r.dump());
     replicates = std::max(replicates, r.get<unsigned>());
   }
+  const json& rounds = j["verification"]["rounds"];
+  if (!rounds.is_number_integer() || rounds.get<int>() < 1)
+    bad(file, "/verification/rounds", "must be an integer >= 1, got " + rounds.dump());
+  if (!j["verification"]["tolerance_pct"].is_number() || !(j["verification"]["tolerance_pct"].get<double>() > 0))
+    bad(file, "/verification/tolerance_pct", "must be a number > 0");
   const unsigned firstVerification = j["verification"]["first_seed"].get<unsigned>();
+  const unsigned verificationSeeds = rounds.get<unsigned>() * j["verification"]["repeats"].get<unsigned>();
   if (!j["verification"]["skip"].get<bool>() && firstVerification < c.baseSeed + replicates &&
-      firstVerification + j["verification"]["repeats"].get<unsigned>() > c.baseSeed)
+      firstVerification + verificationSeeds > c.baseSeed)
     bad(file, "/verification/first_seed",
         "the verification seeds overlap the design seeds " + std::to_string(c.baseSeed) + "…" +
             std::to_string(c.baseSeed + replicates - 1) + " (base_seed and the stages' replicates)");
@@ -169,6 +175,15 @@ CalibrateConfig loadCalibrateConfig(const fs::path& file) {
   c.ascent = j["ascent"];
   c.surface = j["surface"];
   c.solve = j["solve"];
+  // closest_to names factors, so its keys cannot be in the defaults: checked here.
+  if (c.solve["closest_to"].is_null()) c.solve["closest_to"] = json::object();
+  if (!c.solve["closest_to"].is_object()) bad(file, "/solve/closest_to", "must be an object {factor: value}");
+  for (auto it = c.solve["closest_to"].begin(); it != c.solve["closest_to"].end(); ++it) {
+    const bool known = std::any_of(c.factors.begin(), c.factors.end(),
+                                   [&](const CalibrationFactor& f) { return f.factor.name == it.key(); });
+    if (!known) bad(file, "/solve/closest_to/" + it.key(), "names no factor");
+    if (!it.value().is_number()) bad(file, "/solve/closest_to/" + it.key(), "must be a number");
+  }
   c.verification = j["verification"];
   c.executor = j["executor"];
   const std::string onFailure = j["on_failure"];

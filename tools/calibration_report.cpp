@@ -295,6 +295,21 @@ Section verificationSection(const json& v, const fs::path& plots, json& report) 
     sec.text.push_back("Skipped.");
     return sec;
   }
+  const json rounds = v.value("rounds", json::array());
+  if (rounds.size() > 1) {
+    Table t{"Verification rounds (each moves the point by the level offset the previous one measured)",
+            {"round", "point", "predicted [deg]", "mean [deg]", "SD [deg]", "n", "relative error of the mean %"},
+            {}};
+    for (const auto& r : rounds) {
+      std::string point;
+      for (const auto& x : r["point"]) point += (point.empty() ? "" : ", ") + num(x, "%.4f");
+      t.rows.push_back({r["round"].dump(), point, num(r["predicted_deg"], "%.2f"), num(r["mean_deg"], "%.2f"),
+                        num(r["sd_deg"], "%.2f"), r["n"].dump(), num(r["mean_relative_error_pct"], "%.2f")});
+    }
+    sec.tables.push_back(t);
+    sec.text.push_back("Rounds stop once the mean is within " + num(v["tolerance_pct"], "%.3g") +
+                       " % of the target, or after the configured number; the tables below are the last round's.");
+  }
   Table runs{"Repeated simulations (as Table 14)", {"run", "random seed", "angle [deg]", "relative error %"}, {}};
   std::vector<std::vector<double>> sim, phys;
   for (std::size_t i = 0; i < v["values_deg"].size(); ++i) {

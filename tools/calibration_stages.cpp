@@ -126,6 +126,13 @@ SurfaceAnalysis analyzeSurface(const std::vector<doe::Factor>& surface, const do
   SurfaceAnalysis s;
   s.analysis = doe::analyze(actual, y, surface, doe::ModelTerms::quadratic(namesOf(surface)));
   s.model = doe::responseModel(s.analysis, "angle_deg", y);
+  solveSurface(s, surface, target, rule);
+  return s;
+}
+
+void solveSurface(SurfaceAnalysis& s, const std::vector<doe::Factor>& surface, double target, const SolveRule& rule) {
+  s.curve.clear();
+  s.chosen.clear();
   std::vector<doe::Range> bounds;
   for (const auto& f : surface) bounds.push_back({std::min(f.low, f.high), std::max(f.low, f.high)});
   if (surface.size() == 1) {
@@ -158,7 +165,6 @@ SurfaceAnalysis analyzeSurface(const std::vector<doe::Factor>& surface, const do
     if (d < bestDistance) bestDistance = d, s.chosen = p;
   }
   s.predicted = s.model.predict(s.chosen);
-  return s;
 }
 
 Verification verify(const std::vector<double>& simulated, const TargetSample& target, double alpha) {

@@ -89,6 +89,10 @@ struct DesignRuns {
   std::vector<double> runValues;                         ///< and its response
 };
 
+/// Solves a fitted surface (`s.analysis`, `s.model`) again for another target: sets the target
+/// curve, the chosen point and its prediction; throws as analyzeSurface when it is out of reach.
+void solveSurface(SurfaceAnalysis& s, const std::vector<doe::Factor>& surface, double target, const SolveRule& rule);
+
 /// The physical measurement the calibration aims at.
 struct TargetSample {
   double mean = 0;             ///< [deg]

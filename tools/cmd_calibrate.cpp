@@ -1,6 +1,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -63,12 +64,12 @@ class Calibration {
     const auto significant = screening();
     const auto surfaceBox = ascent(significant);
     const auto chosen = surface(significant, surfaceBox);
-    verification(chosen);
-    const json calibrated = pointConfig(c_, chosen, c_.baseSeed);
+    const auto verified = verification(chosen);
+    const json calibrated = pointConfig(c_, verified, c_.baseSeed);
     writeFileAtomically(store_.workdir() / "calibrated.json", calibrated.dump(2) + "\n");
     report_["calibrated_config"] = "calibrated.json";
     report_["calibrated"] = json::object();
-    for (std::size_t i = 0; i < c_.factors.size(); ++i) report_["calibrated"][c_.factors[i].key] = chosen[i];
+    for (std::size_t i = 0; i < c_.factors.size(); ++i) report_["calibrated"][c_.factors[i].key] = verified[i];
     writeReport(store_.workdir(), report_);
     return report_;
   }
@@ -269,6 +270,7 @@ class Calibration {
                                    ? std::optional<double>(c_.solve["closest_to"][f.name].get<double>())
                                    : std::nullopt);
     const auto a = analyzeSurface(box, runs.runRows, runs.runValues, c_.target.mean, rule);
+    fit_ = SurfaceFit{a, box, significant, rule};
     for (std::size_t k = 0; k < significant.size(); ++k) chosen[significant[k]] = a.chosen[k];
     report_["surface"] = {{"design", designJson(box, runs.points)},
                           {"analysis", analysisJson(a.analysis)},
@@ -279,39 +281,87 @@ class Calibration {
     return chosen;
   }
 
-  void verification(const std::vector<double>& chosen) {
+  // Verification (Tables 14–16) at the chosen point. With "rounds" > 1 and a fitted surface, a
+  // round whose mean misses the target by more than "tolerance_pct" moves the point: the surface's
+  // level is taken as off by what the round measured (mean − prediction), and the surface is
+  // solved again for the target minus that offset; the next round verifies there with new seeds.
+  // The report's verification is the last round's. Returns the verified point.
+  std::vector<double> verification(std::vector<double> point) {
     const json& v = c_.verification;
     if (v["skip"].get<bool>()) {
       report_["verification"] = {{"skipped", true}};
-      return;
+      return point;
     }
-    const int repeats = v["repeats"];
+    const unsigned repeats = v["repeats"];
     const unsigned first = v["first_seed"];
-    std::vector<json> points;
-    std::vector<unsigned> seeds;
-    for (int i = 0; i < repeats; ++i) {
-      seeds.push_back(first + static_cast<unsigned>(i));
-      points.push_back(pointConfig(c_, chosen, seeds.back()));
-      // A per-stage override: render the verification heaps (for the report) without rendering
-      // every design run. It is part of the run's config, hence of its hash.
-      if (v["render"].is_boolean()) points.back()["output"]["render"] = v["render"];
+    const int rounds = v["rounds"];
+    const double alpha = v["alpha"], tolerance = v["tolerance_pct"];
+    json roundsJson = json::array();
+    for (int round = 0;; ++round) {
+      std::vector<json> points;
+      std::vector<unsigned> seeds;
+      for (unsigned i = 0; i < repeats; ++i) {
+        seeds.push_back(first + static_cast<unsigned>(round) * repeats + i);
+        points.push_back(pointConfig(c_, point, seeds.back()));
+        // A per-stage override: render the verification heaps (for the report) without rendering
+        // every design run. It is part of the run's config, hence of its hash.
+        if (v["render"].is_boolean()) points.back()["output"]["render"] = v["render"];
+      }
+      std::vector<std::string> hashes;
+      const std::string stage = round == 0 ? "verification" : "verification-" + std::to_string(round + 1);
+      const auto y = runStage(stage, points, &hashes);
+      std::vector<double> values;
+      std::vector<unsigned> kept;
+      json heaps = json::array();
+      for (std::size_t i = 0; i < y.size(); ++i) {
+        if (!y[i]) continue;
+        values.push_back(*y[i]);
+        kept.push_back(seeds[i]);
+        heaps.push_back(heapRunJson(seeds[i], hashes[i], *store_.result(hashes[i]), store_.workdir()));
+      }
+      const auto r = verify(values, c_.target, alpha);
+      const double predicted =
+          fit_ ? fit_->analysis.model.predict(surfacePart(point)) : std::numeric_limits<double>::quiet_NaN();
+      roundsJson.push_back({{"round", round + 1},
+                            {"point", point},
+                            {"predicted_deg", jsonNumber(predicted)},
+                            {"mean_deg", r.mean},
+                            {"sd_deg", r.sd},
+                            {"n", values.size()},
+                            {"mean_relative_error_pct", r.meanRelativeErrorPct}});
+      report_["verification"] = verificationJson(r, values, kept, c_.target, alpha);
+      report_["verification"]["rendered"] = points.front()["output"]["render"];
+      report_["verification"]["runs"] = heaps;
+      if (round + 1 >= rounds || r.meanRelativeErrorPct <= tolerance || !fit_) break;
+      SurfaceAnalysis moved = fit_->analysis;
+      try {
+        solveSurface(moved, fit_->box, c_.target.mean - (r.mean - predicted), fit_->rule);
+      } catch (const std::exception& e) {
+        roundsJson.back()["not_moved"] = e.what();
+        break;
+      }
+      for (std::size_t k = 0; k < fit_->significant.size(); ++k) point[fit_->significant[k]] = moved.chosen[k];
     }
-    std::vector<std::string> hashes;
-    const auto y = runStage("verification", points, &hashes);
-    std::vector<double> values;
-    std::vector<unsigned> kept;
-    json heaps = json::array();
-    for (std::size_t i = 0; i < y.size(); ++i) {
-      if (!y[i]) continue;
-      values.push_back(*y[i]);
-      kept.push_back(seeds[i]);
-      heaps.push_back(heapRunJson(seeds[i], hashes[i], *store_.result(hashes[i]), store_.workdir()));
-    }
-    const auto r = verify(values, c_.target, v["alpha"].get<double>());
-    report_["verification"] = verificationJson(r, values, kept, c_.target, v["alpha"].get<double>());
-    report_["verification"]["rendered"] = points.front()["output"]["render"];
-    report_["verification"]["runs"] = heaps;
+    report_["verification"]["rounds"] = roundsJson;
+    report_["verification"]["tolerance_pct"] = tolerance;
+    return point;
   }
+
+  // The surface factors' values of a full point.
+  std::vector<double> surfacePart(const std::vector<double>& point) const {
+    std::vector<double> x;
+    for (const auto i : fit_->significant) x.push_back(point[i]);
+    return x;
+  }
+
+  // The fitted response surface and how it was solved, for the verification's rounds.
+  struct SurfaceFit {
+    SurfaceAnalysis analysis;
+    std::vector<doe::Factor> box;
+    std::vector<std::size_t> significant;
+    SolveRule rule;
+  };
+  std::optional<SurfaceFit> fit_;
 
   const CalibrateConfig& c_;
   const CalibrateOptions& o_;

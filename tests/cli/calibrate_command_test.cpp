@@ -264,3 +264,63 @@ TEST_CASE("calibrate: bad replicates, or verification seeds among the design see
   CHECK_FALSE(fs::exists(dir / "w" / "runs"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("calibrate: every bundled calibrate sample is a valid config (--plan writes its first manifest)") {
+  const auto dir = freshDir("samples");
+  int checked = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(REPOSE_SOURCE_DIR) / "samples")) {
+    const auto name = e.path().filename().string();
+    if (!name.starts_with("calibrate-") || e.path().extension() != ".json") continue;
+    const auto workdir = dir / name;
+    const auto r = runRepose("calibrate '" + e.path().string() + "' --workdir '" + workdir.string() + "' --plan");
+    INFO(name, ": ", r.err);
+    CHECK(r.exitCode == 0);
+    CHECK(fs::exists(workdir / "manifests" / "screening.json"));
+    ++checked;
+  }
+  CHECK(checked >= 3);  // quick, SH361, SH363
+  fs::remove_all(dir);
+}
+
+TEST_CASE("calibrate: solve/closest_to must name factors and give numbers") {
+  const auto dir = freshDir("closest");
+  auto c = tinyCalibration();
+  c["solve"]["closest_to"] = {{"Z", 0.4}};
+  auto r = runRepose("calibrate '" + writeConfig(dir, c).string() + "' --workdir '" + (dir / "w").string() + "'");
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.find("/solve/closest_to/Z: names no factor") != std::string::npos);
+  c["solve"]["closest_to"] = {{"A", "high"}};
+  r = runRepose("calibrate '" + writeConfig(dir, c).string() + "' --workdir '" + (dir / "w").string() + "'");
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.find("/solve/closest_to/A: must be a number") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("calibrate: a verification round that misses moves the point by the offset it measured") {
+  const auto dir = freshDir("rounds");
+  auto c = tinyCalibration();
+  c["surface"] = {{"design", "grid"}};
+  c["verification"] = {{"repeats", 2}, {"rounds", 2}, {"tolerance_pct", 1e-6}};
+  c["target"]["mean_deg"] = 16.5;  // inside what the tiny heap gives over A's range
+  const auto workdir = dir / "w";
+  const auto r =
+      runRepose("calibrate '" + writeConfig(dir, c).string() + "' --workdir '" + workdir.string() + "' --json");
+  REQUIRE_MESSAGE(r.exitCode == 0, r.err);
+  const json report = json::parse(r.out);
+  const auto& rounds = report["verification"]["rounds"];
+  REQUIRE(rounds.size() == 2);  // a tolerance of 1e-6 % is missed by the first round
+  const double first = rounds[0]["point"][0], second = rounds[1]["point"][0];
+  CHECK(first == doctest::Approx(report["surface"]["chosen"][0].get<double>()));
+  CHECK(second != first);
+  // The second point is where the surface predicts the target less the first round's offset.
+  const double offset = rounds[0]["mean_deg"].get<double>() - rounds[0]["predicted_deg"].get<double>();
+  CHECK(rounds[1]["predicted_deg"].get<double>() == doctest::Approx(16.5 - offset).epsilon(1e-6));
+  // The report's verification and the calibrated config are the last round's.
+  CHECK(report["verification"]["seeds"] == json::array({1003, 1004}));
+  CHECK(report["verification"]["mean_deg"] == rounds[1]["mean_deg"]);
+  CHECK(report["calibrated"]["/seed_seed/static_friction"].get<double>() == doctest::Approx(second));
+  std::ifstream md(workdir / "report.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  CHECK(text.find("Verification rounds") != std::string::npos);
+  fs::remove_all(dir);
+}
