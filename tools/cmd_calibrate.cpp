@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -242,6 +244,7 @@ class Calibration {
     report_["ascent"] = {{"design", designJson(factors(), runs.points)},
                          {"relative_error_pct", choice.relativeErrorPct},
                          {"best_step", best + 1}};
+    path_ = path;
     return surfaceFactors(factors(), significant, path, best);
   }
 
@@ -256,11 +259,12 @@ class Calibration {
       report_["surface"] = {{"skipped", true}};
       return chosen;
     }
-    const auto local = surfaceDesign(box, s["design"], s["center_points"].get<std::size_t>());
+    auto local = surfaceDesign(box, s["design"], s["center_points"].get<std::size_t>());
     doe::Matrix full;
-    for (const auto& row : local) {
+    for (auto& row : local) {
       auto values = centres();
-      for (std::size_t k = 0; k < significant.size(); ++k) values[significant[k]] = row[k];
+      for (std::size_t k = 0; k < significant.size(); ++k)
+        values[significant[k]] = row[k] = onPath(significant[k], row[k]);
       full.push_back(values);
     }
     const auto runs = runDesign("surface", full, local);
@@ -347,6 +351,14 @@ class Calibration {
     return point;
   }
 
+  // A surface level that is an ascent step up to rounding (centre ± step) takes the step's exact
+  // value, so that the run's config, hence its hash, is the ascent's and it is not run twice.
+  double onPath(std::size_t factor, double value) const {
+    for (const auto& step : path_)
+      if (std::abs(step[factor] - value) <= 1e-9 * std::max(1.0, std::abs(value))) return step[factor];
+    return value;
+  }
+
   // The surface factors' values of a full point.
   std::vector<double> surfacePart(const std::vector<double>& point) const {
     std::vector<double> x;
@@ -362,6 +374,7 @@ class Calibration {
     SolveRule rule;
   };
   std::optional<SurfaceFit> fit_;
+  doe::Matrix path_;  // the steepest-ascent path, when it ran
 
   const CalibrateConfig& c_;
   const CalibrateOptions& o_;

@@ -324,3 +324,28 @@ TEST_CASE("calibrate: a verification round that misses moves the point by the of
   CHECK(text.find("Verification rounds") != std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("calibrate: the surface grid reuses the ascent's runs even where centre ± step rounds differently") {
+  const auto dir = freshDir("reuse");
+  auto c = tinyCalibration();
+  // Table 7's A range and 5 steps: 0.402 − 0.066 is 0.33599999999999997, not the step 0.336.
+  c["factors"][0]["low"] = 0.27;
+  c["factors"][0]["high"] = 0.60;
+  c["ascent"]["steps"] = 5;
+  c["target"]["mean_deg"] = 16.5;
+  c["surface"] = {{"design", "grid"}};
+  c["verification"] = {{"skip", true}};
+  const auto workdir = dir / "w";
+  const auto r = runRepose("calibrate '" + writeConfig(dir, c).string() + "' --workdir '" + workdir.string() + "'");
+  REQUIRE_MESSAGE(r.exitCode == 0, r.err);
+  auto hashes = [&](const char* stage) {
+    std::ifstream in(workdir / "manifests" / (std::string(stage) + ".json"));
+    return json::parse(in)["runs"].get<std::vector<std::string>>();
+  };
+  const auto ascent = hashes("ascent"), surface = hashes("surface");
+  REQUIRE(surface.size() == 3);
+  // The grid's three levels are the best step and its neighbours (or, at an end, the three end steps).
+  for (const auto& h : surface) CHECK(std::find(ascent.begin(), ascent.end(), h) != ascent.end());
+  CHECK(finishedRuns(workdir).size() == 6);
+  fs::remove_all(dir);
+}
