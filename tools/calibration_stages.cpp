@@ -25,9 +25,7 @@ std::vector<std::string> namesOf(const std::vector<doe::Factor>& factors) {
 }  // namespace
 
 double DesignPoint::mean() const {
-  double sum = 0;
-  for (const double v : values) sum += v;
-  return values.empty() ? std::numeric_limits<double>::quiet_NaN() : sum / static_cast<double>(values.size());
+  return values.empty() ? std::numeric_limits<double>::quiet_NaN() : doe::summarize(values).mean;
 }
 
 doe::Matrix screeningDesign(const std::vector<doe::Factor>& factors, std::size_t runs, std::size_t centrePoints) {

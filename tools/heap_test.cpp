@@ -128,9 +128,12 @@ class HeapTest {
     if (ctl_.progress) ctl_.progress({stage, t, limit, kePerSeed(world)});
   }
   std::unique_ptr<Scene> build(const dem::ClumpShape& seed, json& fill);
-  void settleFill(dem::World& w);
+  // The fill has made every seed /fill/count allows.
+  bool allSeedsUsed(const dem::World& w) const { return w.bodyCount() >= static_cast<std::size_t>(c_.fillCount); }
+  dem::RunResult runToRest(dem::World& w, const std::string& label, const StageConfig& s);
   // Fills to /fill/height_mm by settled batches; returns their number.
-  int placeToHeight(dem::World& w, SeedFactory& factory, gsl_rng* rng, double ceiling, std::optional<double>& level);
+  int placeToHeight(dem::World& w, const SeedFactory& factory, dem::MaterialId material, gsl_rng* rng, double ceiling,
+                    std::optional<double>& level);
   // Adds a VTK frame when the series is on and its interval has passed.
   void frame(const dem::World& world) {
     if (!series_ || world.time() < nextFrame_) return;
@@ -152,7 +155,9 @@ class HeapTest {
 };
 
 std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, json& fill) {
+  const auto start = std::chrono::steady_clock::now();
   const bool toHeight = c_.fillHeightMm.has_value();
+  const SeedFactory factory(seed, c_);
   dem::WorldDef def;
   def.rayleighFraction = c_.timeStepFraction;
   if (c_.timeStepS) {
@@ -160,7 +165,7 @@ std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, json& fill) 
   } else if (toHeight) {
     // Seeds are drawn while the run steps, so the step is fixed first: from the smallest sphere
     // the truncated volume distribution allows (a count fill uses the smallest one drawn).
-    def.timeStep = c_.timeStepFraction * dem::rayleighTimeStep(smallestSeedSphere(seed, c_), c_.seed.densityKgM3,
+    def.timeStep = c_.timeStepFraction * dem::rayleighTimeStep(factory.smallestRadius(), c_.seed.densityKgM3,
                                                                c_.seed.shearModulusPa, c_.seed.poissonRatio);
   }
   def.contact.rolling = c_.rollingModel;
@@ -176,13 +181,11 @@ std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, json& fill) 
 
   Rng rng(gsl_rng_alloc(gsl_rng_mt19937), &gsl_rng_free);
   gsl_rng_set(rng.get(), c_.randomSeed);
-  const auto start = std::chrono::steady_clock::now();
-  SeedFactory factory(w, seedMat, seed, c_);
   // A count fill draws every seed first (all clump types exist before the first step); a fill to a
   // height draws them as it goes, from the same generator.
   std::vector<SeedDraw> seeds;
   if (!toHeight)
-    for (int i = 0; i < c_.fillCount; ++i) seeds.push_back(factory.draw(rng.get()));
+    for (int i = 0; i < c_.fillCount; ++i) seeds.push_back(factory.draw(w, seedMat, rng.get()));
   double columnTop = 0;
   if (c_.fillMethod == "place" && !toHeight) {
     double maxR = 0;
@@ -207,8 +210,8 @@ std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, json& fill) 
     std::size_t taken = 0;
     auto next = [&](SeedDraw& s) {
       if (toHeight) {
-        if (w.bodyCount() >= static_cast<std::size_t>(c_.fillCount)) return false;
-        s = factory.draw(rng.get());
+        if (allSeedsUsed(w)) return false;
+        s = factory.draw(w, seedMat, rng.get());
         return true;
       }
       if (taken == seeds.size()) return false;
@@ -245,20 +248,20 @@ std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, json& fill) 
     // A loose bed predicts too few seeds per height: once it has settled, rain again on its level
     // until the settled level reaches the height (or the count is used up).
     while (toHeight && !interrupted()) {
-      settleFill(w);
+      runToRest(w, "fill", c_.settle);
       if (interrupted()) break;
       ++batches;
       level = bedLevel(w, cylinderRadius);
-      if (*level >= H || w.bodyCount() >= static_cast<std::size_t>(c_.fillCount)) break;
+      if (*level >= H || allSeedsUsed(w)) break;
       rainSeeds(w, next, c_, scene->wallHeight, rng.get(), step, filled);
     }
     columnTop = topOfSpheres(w);
   } else if (toHeight) {
-    batches = placeToHeight(w, factory, rng.get(), scene->wallHeight, level);
+    batches = placeToHeight(w, factory, seedMat, rng.get(), scene->wallHeight, level);
     columnTop = topOfSpheres(w);
   }
   if (toHeight && level && !interrupted()) {
-    if (w.bodyCount() >= static_cast<std::size_t>(c_.fillCount) && *level < 1e-3 * *c_.fillHeightMm)
+    if (allSeedsUsed(w) && *level < 1e-3 * *c_.fillHeightMm)
       warnings_.push_back("/fill/height_mm: all " + std::to_string(c_.fillCount) +
                           " seeds of /fill/count fill the cylinder to only " + std::to_string(1e3 * *level) +
                           " mm; raise /fill/count");
@@ -283,25 +286,26 @@ std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, json& fill) 
   return scene;
 }
 
-// Lets a fill come to rest by the settle stage's criterion (between the batches of a fill to a height).
-void HeapTest::settleFill(dem::World& w) {
+// Steps until the seeds are at rest by `s`'s criterion (or its time limit, or an interruption),
+// reporting progress as `label`: the rest stages, and the fill's batches between them.
+dem::RunResult HeapTest::runToRest(dem::World& w, const std::string& label, const StageConfig& s) {
   const double t0 = w.time();
-  w.runUntil(
+  return w.runUntil(
       [&](const dem::World& world) {
         const double t = world.time() - t0;
         frame(world);
-        report(world, "fill", t, c_.settle.maxTimeS);
-        return interrupted() || (t >= c_.settle.minTimeS && kePerSeed(world) < c_.settle.keThresholdJ);
+        report(world, label, t, s.maxTimeS);
+        return interrupted() || (t >= s.minTimeS && kePerSeed(world) < s.keThresholdJ);
       },
-      c_.settle.maxTimeS, kCheckEvery);
+      s.maxTimeS, kCheckEvery);
 }
 
 // Fills to the config's height by batches: each is placed above the bed and settled (the settle
 // stage's criterion), then the bed's level sets the next batch from the seeds per height so far.
 // Returns the number of batches; `level` is
 // the last settled level.
-int HeapTest::placeToHeight(dem::World& w, SeedFactory& factory, gsl_rng* rng, double ceiling,
-                            std::optional<double>& level) {
+int HeapTest::placeToHeight(dem::World& w, const SeedFactory& factory, dem::MaterialId material, gsl_rng* rng,
+                            double ceiling, std::optional<double>& level) {
   const double R = 0.5e-3 * c_.cylinderDiameterMm, H = 1e-3 * *c_.fillHeightMm;
   const double meanVolume = 1e-9 * c_.volumeMeanMm3;
   SeedPlacer placer(c_, factory.largestRadius());
@@ -309,12 +313,12 @@ int HeapTest::placeToHeight(dem::World& w, SeedFactory& factory, gsl_rng* rng, d
   double h = 0;
   int batches = 0;
   auto batch = static_cast<long>(std::ceil(kFirstBatchPacking * std::numbers::pi * R * R * H / meanVolume));
-  while (w.bodyCount() < static_cast<std::size_t>(c_.fillCount)) {
+  while (!allSeedsUsed(w)) {
     ++batches;
     placer.startAbove(w, std::max(0.0, h - 2 * factory.largestBoundingRadius()));
     long placed = 0;
-    for (; placed < batch && w.bodyCount() < static_cast<std::size_t>(c_.fillCount); ++placed) {
-      if (!pending) pending = factory.draw(rng);
+    for (; placed < batch && !allSeedsUsed(w); ++placed) {
+      if (!pending) pending = factory.draw(w, material, rng);
       if (!placer.place(w, *pending, rng, ceiling)) break;
       pending.reset();
     }
@@ -323,7 +327,7 @@ int HeapTest::placeToHeight(dem::World& w, SeedFactory& factory, gsl_rng* rng, d
                           std::to_string(1e3 * h) + " mm");
       return batches;
     }
-    settleFill(w);
+    runToRest(w, "fill", c_.settle);
     if (interrupted()) return batches;
     h = bedLevel(w, R);
     level = h;
@@ -336,17 +340,8 @@ int HeapTest::placeToHeight(dem::World& w, SeedFactory& factory, gsl_rng* rng, d
 
 StageRun HeapTest::restStage(const std::string& name, const StageConfig& s) {
   auto& w = scene_->world;
-  const double t0 = w.time();
   const auto start = std::chrono::steady_clock::now();
-  StageRun out{name, {}, 0, 0};
-  out.run = w.runUntil(
-      [&](const dem::World& world) {
-        const double t = world.time() - t0;
-        frame(world);
-        report(world, name, t, s.maxTimeS);
-        return interrupted() || (t >= s.minTimeS && kePerSeed(world) < s.keThresholdJ);
-      },
-      s.maxTimeS, kCheckEvery);
+  StageRun out{name, runToRest(w, name, s), 0, 0};
   out.wallSeconds = seconds(start);
   out.kePerSeed = kePerSeed(w);
   if (!interrupted() && out.run.reason == dem::StopReason::timeLimit)

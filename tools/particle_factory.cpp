@@ -47,15 +47,7 @@ double boundingRadius(const dem::ClumpShape& s) {
   return b;
 }
 
-double smallestSeedSphere(const dem::ClumpShape& base, const HeapConfig& c) {
-  const double minRadius = *std::min_element(base.radii.begin(), base.radii.end());
-  const double baseVolume = dem::measureClump(base, minRadius / 6).unionVolume;
-  return minRadius * std::cbrt((c.volumeMeanMm3 - c.volumeTruncateSd * c.volumeSdMm3) * 1e-9 / baseVolume);
-}
-
-SeedFactory::SeedFactory(dem::World& world, dem::MaterialId material, const dem::ClumpShape& base,
-                         const HeapConfig& config)
-    : world_(world), material_(material), base_(base), config_(config) {
+SeedFactory::SeedFactory(const dem::ClumpShape& base, const HeapConfig& config) : base_(base), config_(config) {
   minRadius_ = *std::min_element(base.radii.begin(), base.radii.end());
   maxRadius_ = *std::max_element(base.radii.begin(), base.radii.end());
   baseVolume_ = dem::measureClump(base, minRadius_ / 6).unionVolume;
@@ -69,10 +61,10 @@ double SeedFactory::largestBoundingRadius() const {
   return boundingRadius(base_) * scale(config_.volumeTruncateSd);
 }
 
-SeedDraw SeedFactory::draw(gsl_rng* rng) {
+SeedDraw SeedFactory::draw(dem::World& world, dem::MaterialId material, gsl_rng* rng) const {
   const double k = std::cbrt(drawVolume(rng, config_) / baseVolume_);
   auto shape = scaledShape(base_, k);
-  const auto type = world_.addClumpType(shape, material_);
+  const auto type = world.addClumpType(shape, material);
   return {type, std::move(shape), randomOrientation(rng)};
 }
 

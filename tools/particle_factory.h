@@ -29,26 +29,23 @@ struct SeedDraw {
 /// spheres has the drawn volume (normal, redrawn beyond mean ± truncate·SD).
 class SeedFactory {
  public:
-  SeedFactory(dem::World& world, dem::MaterialId material, const dem::ClumpShape& base, const HeapConfig& config);
-  SeedDraw draw(gsl_rng* rng);
-  /// The largest sphere radius any draw can have [m] (at the truncation).
+  SeedFactory(const dem::ClumpShape& base, const HeapConfig& config);
+  /// Draws a seed and adds its clump type to `world`.
+  SeedDraw draw(dem::World& world, dem::MaterialId material, gsl_rng* rng) const;
+  /// The extreme sphere radii any draw can have [m] (at the truncation).
+  double smallestRadius() const { return minRadius_ * scale(-config_.volumeTruncateSd); }
   double largestRadius() const { return maxRadius_ * scale(config_.volumeTruncateSd); }
   double largestBoundingRadius() const;  ///< [m]
 
  private:
   double scale(double z) const;  // length factor of a seed z SDs from the mean volume
 
-  dem::World& world_;
-  dem::MaterialId material_;
   const dem::ClumpShape& base_;
   const HeapConfig& config_;
   double baseVolume_ = 0, minRadius_ = 0, maxRadius_ = 0;
 };
 
 double boundingRadius(const dem::ClumpShape& s);
-
-/// The smallest sphere radius any seed drawn from `base` can have [m] (at the truncation).
-double smallestSeedSphere(const dem::ClumpShape& base, const HeapConfig& config);
 
 /// Random sequential placement without overlap inside the cylinder, bottom up: each seed tries
 /// random positions in a thin band above the current floor; the floor rises when the band is full.

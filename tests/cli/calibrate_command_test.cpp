@@ -10,7 +10,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <map>
 #include <thread>
 #include <vector>
@@ -56,6 +55,13 @@ fs::path writeConfig(const fs::path& dir, const json& config) {
   const auto file = dir / "calibrate.json";
   std::ofstream(file) << config.dump(2);
   return file;
+}
+
+// Writes `config` into `dir` and runs `repose calibrate` on it in `workdir`, with `flags`.
+CommandResult calibrate(const fs::path& dir, const json& config, const fs::path& workdir,
+                        const std::string& flags = "") {
+  return runRepose("calibrate '" + writeConfig(dir, config).string() + "' --workdir '" + workdir.string() + "'" +
+                   flags);
 }
 
 std::map<std::string, fs::file_time_type> finishedRuns(const fs::path& workdir) {
@@ -167,12 +173,12 @@ TEST_CASE("calibrate: a bad config names the key") {
   const auto dir = freshDir("bad");
   auto c = tinyCalibration();
   c["factors"][0]["key"] = "/seed_seed/no_such_key";
-  auto r = runRepose("calibrate '" + writeConfig(dir, c).string() + "' --workdir '" + (dir / "w").string() + "'");
+  auto r = calibrate(dir, c, dir / "w");
   CHECK(r.exitCode == 1);
   CHECK(r.err.find("/factors/0/key") != std::string::npos);
   c = tinyCalibration();
   c["screening"]["alpah"] = 0.1;
-  r = runRepose("calibrate '" + writeConfig(dir, c).string() + "' --workdir '" + (dir / "w").string() + "'");
+  r = calibrate(dir, c, dir / "w");
   CHECK(r.exitCode == 1);
   CHECK(r.err.find("/screening/alpah") != std::string::npos);
   fs::remove_all(dir);
@@ -223,8 +229,7 @@ TEST_CASE("calibrate: replicate fills run each design point once per seed, and t
   auto c = tinyCalibration();
   c["ascent"]["replicates"] = 2;
   const auto workdir = dir / "w";
-  const auto r =
-      runRepose("calibrate '" + writeConfig(dir, c).string() + "' --workdir '" + workdir.string() + "' --json");
+  const auto r = calibrate(dir, c, workdir, " --json");
   REQUIRE_MESSAGE(r.exitCode == 0, r.err);
   const json report = json::parse(r.out);
   const auto& runs = report["ascent"]["design"]["runs"];
@@ -241,9 +246,7 @@ TEST_CASE("calibrate: replicate fills run each design point once per seed, and t
   const auto best = std::min_element(errors.begin(), errors.end()) - errors.begin();
   CHECK(report["ascent"]["best_step"] == best + 1);
   CHECK(finishedRuns(workdir).size() == 3 * 2 + 2);  // 3 steps × 2 fills, 2 verification repeats
-  std::ifstream md(workdir / "report.md");
-  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
-  CHECK(text.find("replicate fills [deg]") != std::string::npos);
+  CHECK(readWhole(workdir / "report.md").find("replicate fills [deg]") != std::string::npos);
   fs::remove_all(dir);
 }
 
@@ -251,13 +254,13 @@ TEST_CASE("calibrate: bad replicates, or verification seeds among the design see
   const auto dir = freshDir("badreplicates");
   auto c = tinyCalibration();
   c["surface"]["replicates"] = 0;
-  auto r = runRepose("calibrate '" + writeConfig(dir, c).string() + "' --workdir '" + (dir / "w").string() + "'");
+  auto r = calibrate(dir, c, dir / "w");
   CHECK(r.exitCode == 1);
   CHECK(r.err.find("/surface/replicates: must be an integer >= 1, got 0") != std::string::npos);
   c = tinyCalibration();
   c["ascent"]["replicates"] = 3;
   c["verification"]["first_seed"] = 2;
-  r = runRepose("calibrate '" + writeConfig(dir, c).string() + "' --workdir '" + (dir / "w").string() + "'");
+  r = calibrate(dir, c, dir / "w");
   CHECK(r.exitCode == 1);
   CHECK(r.err.find("/verification/first_seed: the verification seeds overlap the design seeds 1…3") !=
         std::string::npos);
@@ -286,11 +289,11 @@ TEST_CASE("calibrate: solve/closest_to must name factors and give numbers") {
   const auto dir = freshDir("closest");
   auto c = tinyCalibration();
   c["solve"]["closest_to"] = {{"Z", 0.4}};
-  auto r = runRepose("calibrate '" + writeConfig(dir, c).string() + "' --workdir '" + (dir / "w").string() + "'");
+  auto r = calibrate(dir, c, dir / "w");
   CHECK(r.exitCode == 1);
   CHECK(r.err.find("/solve/closest_to/Z: names no factor") != std::string::npos);
   c["solve"]["closest_to"] = {{"A", "high"}};
-  r = runRepose("calibrate '" + writeConfig(dir, c).string() + "' --workdir '" + (dir / "w").string() + "'");
+  r = calibrate(dir, c, dir / "w");
   CHECK(r.exitCode == 1);
   CHECK(r.err.find("/solve/closest_to/A: must be a number") != std::string::npos);
   fs::remove_all(dir);
@@ -303,8 +306,7 @@ TEST_CASE("calibrate: a verification round that misses moves the point by the of
   c["verification"] = {{"repeats", 2}, {"rounds", 2}, {"tolerance_pct", 1e-6}};
   c["target"]["mean_deg"] = 16.5;  // inside what the tiny heap gives over A's range
   const auto workdir = dir / "w";
-  const auto r =
-      runRepose("calibrate '" + writeConfig(dir, c).string() + "' --workdir '" + workdir.string() + "' --json");
+  const auto r = calibrate(dir, c, workdir, " --json");
   REQUIRE_MESSAGE(r.exitCode == 0, r.err);
   const json report = json::parse(r.out);
   const auto& rounds = report["verification"]["rounds"];
@@ -319,9 +321,7 @@ TEST_CASE("calibrate: a verification round that misses moves the point by the of
   CHECK(report["verification"]["seeds"] == json::array({1003, 1004}));
   CHECK(report["verification"]["mean_deg"] == rounds[1]["mean_deg"]);
   CHECK(report["calibrated"]["/seed_seed/static_friction"].get<double>() == doctest::Approx(second));
-  std::ifstream md(workdir / "report.md");
-  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
-  CHECK(text.find("Verification rounds") != std::string::npos);
+  CHECK(readWhole(workdir / "report.md").find("Verification rounds") != std::string::npos);
   fs::remove_all(dir);
 }
 
@@ -336,7 +336,7 @@ TEST_CASE("calibrate: the surface grid reuses the ascent's runs even where centr
   c["surface"] = {{"design", "grid"}};
   c["verification"] = {{"skip", true}};
   const auto workdir = dir / "w";
-  const auto r = runRepose("calibrate '" + writeConfig(dir, c).string() + "' --workdir '" + workdir.string() + "'");
+  const auto r = calibrate(dir, c, workdir);
   REQUIRE_MESSAGE(r.exitCode == 0, r.err);
   auto hashes = [&](const char* stage) {
     std::ifstream in(workdir / "manifests" / (std::string(stage) + ".json"));
