@@ -1,6 +1,10 @@
-// Contact forces: one pass over the spheres, each computing its wall contacts and the Verlet
-// pairs of its row, every contact writing only its own slot (no atomics), then a gather that
-// sums the slots per body in a fixed order. The result does not depend on the number of threads.
+// Contact forces: one pass over the bodies. A body's spheres compute their wall contacts and the
+// Verlet pairs of their rows, summing what acts on the body itself in registers and writing the
+// partner's share into the partner's column slot (no atomics). The pairs in which a sphere is j
+// come from rows of lower spheres, already computed by the time the pass reaches it, so the body
+// adds its column slots and takes its second half kick at once, while its data is in cache. Only
+// a body with a column pair from another thread's block waits for the barrier. Each body sums
+// its terms in the same order whatever the threads: the result does not depend on their number.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,7 +15,8 @@
 
 namespace dem {
 
-double World::Impl::pairContacts(std::size_t i, std::int64_t& touching) {
+double World::Impl::pairContacts(std::size_t i, std::int64_t& touching, Eigen::Vector3d& force,
+                                 Eigen::Vector3d& torque) {
   double worst = 0;
   const contact::Model& m = model;
   const double step = dt;
@@ -28,6 +33,7 @@ double World::Impl::pairContacts(std::size_t i, std::int64_t& touching) {
     if (dist2 >= sum * sum) {
       if (pairs.touching[p]) {
         pairs.touching[p] = 0;
+        pairs.colTouching[pairs.pairCol[p]] = 0;
         pairs.history[p] = {};
       }
       continue;
@@ -64,6 +70,8 @@ double World::Impl::pairContacts(std::size_t i, std::int64_t& touching) {
       c.leverJ = bodies.isotropic[bj] ? aj : armJ.norm();
       c.inertiaOverDtI = bodies.minInertia[bi] * invDt;
       c.inertiaOverDtJ = bodies.minInertia[bj] * invDt;
+      c.rateI = bodies.spin[bi].rate, c.invRateI = bodies.spin[bi].invRate;
+      c.rateJ = bodies.spin[bj].rate, c.invRateJ = bodies.spin[bj].invRate;
     } else if (m.rolling == contact::Rolling::typeC) {
       const double li = spheresOnly ? ai * ai : armI.squaredNorm(), lj = spheresOnly ? aj * aj : armJ.squaredNorm();
       c.rollingInertia =
@@ -71,28 +79,33 @@ double World::Impl::pairContacts(std::size_t i, std::int64_t& touching) {
     }
     const contact::Result r =
         contact::contactForce(m, materials.pair(mi, spheres.material[j]), c, pairs.history[p], step);
-    pairs.touching[p] = 1;
+    const std::uint32_t k = pairs.pairCol[p];
+    if (!pairs.touching[p]) {
+      pairs.touching[p] = 1;
+      pairs.colTouching[k] = 1;
+    }
     ++touching;
-    PairList::Result& out = pairs.result[p];
-    out.force = r.force;
+    PairList::ColumnResult& out = pairs.colResult[k];
+    force += r.force;
+    out.force = -r.force;
     if (spheresOnly) {
       const Eigen::Vector3d nf = c.n.cross(r.force);
-      out.torqueI = ai * nf + r.rollingI;
-      out.torqueJ = aj * nf + r.rollingJ;
+      torque += ai * nf + r.rollingI;
+      out.torque = aj * nf + r.rollingJ;
     } else {
-      out.torqueI = armI.cross(r.force) + r.rollingI;
-      out.torqueJ = armJ.cross(-r.force) + r.rollingJ;
+      torque += armI.cross(r.force) + r.rollingI;
+      out.torque = armJ.cross(-r.force) + r.rollingJ;
     }
   }
   return worst;
 }
 
-double World::Impl::wallContacts(std::size_t s, std::int64_t& touching) {
+double World::Impl::wallContacts(std::size_t s, std::int64_t& touching, Eigen::Vector3d& force,
+                                 Eigen::Vector3d& torque) {
   double worst = 0;
   const std::size_t nw = walls.size();
   const Eigen::Vector3d xs = spheres.x[s];
   const double rs = spheres.r[s];
-  Eigen::Vector3d fSum = Eigen::Vector3d::Zero(), tSum = Eigen::Vector3d::Zero();
   for (std::size_t k = 0; k < nw; ++k) {
     const Wall& wall = walls[k];
     // Normal from the sphere to the wall and the overlap; most spheres touch no wall, so the
@@ -140,6 +153,7 @@ double World::Impl::wallContacts(std::size_t s, std::int64_t& touching) {
     if (model.rolling == contact::Rolling::typeA) {
       c.leverI = bodies.isotropic[b] ? rs - 0.5 * overlap : arm.norm();
       c.inertiaOverDtI = bodies.minInertia[b] * invDt;
+      c.rateI = bodies.spin[b].rate, c.invRateI = bodies.spin[b].invRate;
     } else if (model.rolling == contact::Rolling::typeC) {
       c.rollingInertia = bodies.minInertia[b] + bodies.mass[b] * arm.squaredNorm();
     }
@@ -147,42 +161,19 @@ double World::Impl::wallContacts(std::size_t s, std::int64_t& touching) {
         contact::contactForce(model, materials.pair(spheres.material[s], wall.material), c, wallHistory[slot], dt);
     wallTouching[slot] = 1;
     ++touching;
-    fSum += r.force;
-    tSum += arm.cross(r.force) + r.rollingI;
+    force += r.force;
+    torque += arm.cross(r.force) + r.rollingI;
   }
-  // The sums are stored only for a sphere touching a wall: most touch none, and two vectors
-  // per sphere and step are memory traffic the gather would then read back.
-  const bool any = worst > 0;
-  if (any) {
-    spheres.wallF[s] = fSum;
-    spheres.wallT[s] = tSum;
-  }
-  spheres.onWall[s] = any;
   return worst;
 }
 
-void World::Impl::gatherBody(std::size_t b) {
-  Eigen::Vector3d f = bodies.mass[b] * def.gravity, t = Eigen::Vector3d::Zero();
+void World::Impl::addColumns(std::size_t b, Eigen::Vector3d& force, Eigen::Vector3d& torque) const {
   const std::uint32_t s0 = bodies.firstSphere[b], s1 = s0 + bodies.sphereCount[b];
-  for (std::uint32_t s = s0; s < s1; ++s) {
-    for (std::uint32_t p = pairs.rowStart[s]; p < pairs.rowStart[s + 1]; ++p) {
-      if (!pairs.touching[p]) continue;
-      f += pairs.result[p].force;
-      t += pairs.result[p].torqueI;
-    }
-    for (std::uint32_t k = pairs.colStart[s]; k < pairs.colStart[s + 1]; ++k) {
-      const std::uint32_t p = pairs.colPair[k];
-      if (!pairs.touching[p]) continue;
-      f -= pairs.result[p].force;
-      t += pairs.result[p].torqueJ;
-    }
-    if (spheres.onWall[s]) {
-      f += spheres.wallF[s];
-      t += spheres.wallT[s];
-    }
+  for (std::uint32_t k = pairs.colStart[s0]; k < pairs.colStart[s1]; ++k) {
+    if (!pairs.colTouching[k]) continue;
+    force += pairs.colResult[k].force;
+    torque += pairs.colResult[k].torque;
   }
-  bodies.f[b] = f;
-  bodies.t[b] = t;
 }
 
 bool World::Impl::computeForces(bool kick) {
@@ -198,15 +189,36 @@ bool World::Impl::computeForces(bool kick) {
   };
   std::vector<Tally> tally(parts);
   clock::time_point contactsDone;
-  // Each thread keeps to its own block of bodies (and their spheres) in the contact pass, the
-  // gather and the kick, as in the drift: what one thread writes, the same thread reads next,
-  // so the state does not travel between the cores' caches every step.
+  auto finish = [&](std::size_t b, const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
+    bodies.f[b] = force;
+    bodies.t[b] = torque;
+    if (!kick) return false;
+    halfKick(b, dt);
+    updateSpin(b);
+    return unstable(b);
+  };
+  // Each thread keeps to its own block of bodies (and their spheres), as in the drift: what one
+  // thread writes, the same thread reads next, so the state does not travel between the cores'
+  // caches every step.
   auto work = [&](std::size_t part, std::size_t stride, bool master, bool team) {
     for (std::size_t k = part; k < parts; k += stride) {
       Tally t;  // accumulated locally, stored once
-      for (std::size_t i = sphereBegin(blocks[k]), end = sphereBegin(blocks[k + 1]); i < end; ++i) {
-        t.worstWall = std::max(t.worstWall, wallContacts(i, t.walls));
-        t.worstPair = std::max(t.worstPair, pairContacts(i, t.pairs));
+      const std::uint32_t blockStart = static_cast<std::uint32_t>(sphereBegin(blocks[k]));
+      for (std::uint32_t b = blocks[k]; b < blocks[k + 1]; ++b) {
+        // Terms in a fixed order: gravity, each sphere's walls and row pairs, the column slots.
+        Eigen::Vector3d force = bodies.mass[b] * def.gravity, torque = Eigen::Vector3d::Zero();
+        const std::uint32_t s0 = bodies.firstSphere[b], s1 = s0 + bodies.sphereCount[b];
+        for (std::uint32_t s = s0; s < s1; ++s) {
+          t.worstWall = std::max(t.worstWall, wallContacts(s, t.walls, force, torque));
+          t.worstPair = std::max(t.worstPair, pairContacts(s, t.pairs, force, torque));
+        }
+        if (pairs.firstColumnRow[b] < blockStart) {  // a lower block's rows write its columns
+          bodies.f[b] = force;
+          bodies.t[b] = torque;
+          continue;
+        }
+        addColumns(b, force, torque);
+        t.bad = finish(b, force, torque) || t.bad;
       }
       tally[k] = t;
     }
@@ -215,15 +227,16 @@ bool World::Impl::computeForces(bool kick) {
     }
     if (master) contactsDone = clock::now();
     for (std::size_t k = part; k < parts; k += stride) {
+      if (k == 0) continue;  // the first block's columns all come from its own rows
       bool bad = false;
+      const std::uint32_t blockStart = static_cast<std::uint32_t>(sphereBegin(blocks[k]));
       for (std::uint32_t b = blocks[k]; b < blocks[k + 1]; ++b) {
-        gatherBody(b);
-        if (!kick) continue;
-        halfKick(b, dt);
-        updateSpin(b);
-        bad = bad || unstable(b);
+        if (pairs.firstColumnRow[b] >= blockStart) continue;
+        Eigen::Vector3d force = bodies.f[b], torque = bodies.t[b];
+        addColumns(b, force, torque);
+        bad = finish(b, force, torque) || bad;
       }
-      tally[k].bad = bad;
+      tally[k].bad = tally[k].bad || bad;
     }
   };
   if (parts == 1) {

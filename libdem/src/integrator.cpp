@@ -67,6 +67,7 @@ bool World::Impl::driftAndPlace() {
       if (renormalise) q.normalize();
       bodies.q[b] = q;
       bodies.w[b] = w;
+      updateSpinRate(b);
       spheres.x[s0] = x;
       return (x - spheres.xRef[s0]).squaredNorm() > limit;
     }
@@ -81,6 +82,7 @@ bool World::Impl::driftAndPlace() {
     const Eigen::Matrix3d rot = q.toRotationMatrix();
     bodies.rot[b] = rot;
     bodies.w[b] = rot * lBody.cwiseProduct(invI);
+    updateSpinRate(b);
     const std::uint32_t s1 = s0 + bodies.sphereCount[b];
     bool far = false;
     for (std::uint32_t s = s0; s < s1; ++s) {

@@ -111,7 +111,6 @@ void World::Impl::buildList() {
       pairs.history.resize(total);
       pairs.rStar.resize(total);
       pairs.mStar.resize(total);
-      pairs.result.resize(total);
       pairs.touching.resize(total);
     }
     if (hi > lo) std::copy(buffer.begin(), buffer.end(), pairs.j.begin() + pairs.rowStart[lo]);
@@ -140,13 +139,24 @@ void World::Impl::buildList() {
     }
   }
   const std::size_t total = pairs.rowStart[n];
-  // Transpose: for each sphere, the pairs in which it is j, in pair order.
+  // Transpose: for each sphere, the column slots of the pairs in which it is j, in pair order;
+  // and per body the lowest row that writes one of them (rows are visited in increasing i).
   pairs.colStart.assign(n + 1, 0);
   for (std::size_t p = 0; p < total; ++p) ++pairs.colStart[pairs.j[p] + 1];
   for (std::size_t s = 0; s < n; ++s) pairs.colStart[s + 1] += pairs.colStart[s];
-  pairs.colPair.resize(total);
+  pairs.pairCol.resize(total);
+  pairs.colResult.resize(total);
+  pairs.colTouching.resize(total);
+  pairs.firstColumnRow.assign(bodies.size(), static_cast<std::uint32_t>(n));
   rowCount.assign(pairs.colStart.begin(), pairs.colStart.end() - 1);
-  for (std::size_t p = 0; p < total; ++p) pairs.colPair[rowCount[pairs.j[p]]++] = static_cast<std::uint32_t>(p);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p) {
+      const std::uint32_t j = pairs.j[p], k = rowCount[j]++;
+      pairs.pairCol[p] = k;
+      pairs.colTouching[k] = pairs.touching[p];
+      std::uint32_t& first = pairs.firstColumnRow[spheres.body[j]];
+      first = std::min(first, static_cast<std::uint32_t>(i));
+    }
   std::copy(spheres.x.begin(), spheres.x.end(), spheres.xRef.begin());
   listValid = true;
   partitionBodies(parallel() ? static_cast<std::size_t>(threads()) : 1);

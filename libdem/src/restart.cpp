@@ -15,7 +15,7 @@ namespace dem {
 
 namespace {
 
-constexpr char kMagic[16] = "REPOSE-DEM-RST2";
+constexpr char kMagic[16] = "REPOSE-DEM-RST3";
 
 // Raw bytes of plain value types (doubles, Eigen fixed-size vectors, small structs of them): the
 // file is for resuming on the same build and machine, not for exchange.
@@ -111,12 +111,11 @@ void dynamicState(Io& io, S& w) {
   // Same order for writing and reading.
   io.vec(w.bodies.x), io.vec(w.bodies.v), io.vec(w.bodies.L), io.vec(w.bodies.w);
   io.vec(w.bodies.f), io.vec(w.bodies.t), io.vec(w.bodies.q), io.vec(w.bodies.rot);
-  io.vec(w.spheres.x), io.vec(w.spheres.xRef), io.vec(w.spheres.wallF), io.vec(w.spheres.wallT),
-      io.vec(w.spheres.onWall);
-  io.vec(w.pairs.rowStart), io.vec(w.pairs.j), io.vec(w.pairs.history), io.vec(w.pairs.rStar), io.vec(w.pairs.mStar),
-      io.vec(w.pairs.result);
+  io.vec(w.spheres.x), io.vec(w.spheres.xRef);
+  io.vec(w.pairs.rowStart), io.vec(w.pairs.j), io.vec(w.pairs.history), io.vec(w.pairs.rStar), io.vec(w.pairs.mStar);
   io.vec(w.pairs.touching);
-  io.vec(w.pairs.colStart), io.vec(w.pairs.colPair);
+  io.vec(w.pairs.colStart), io.vec(w.pairs.pairCol), io.vec(w.pairs.colResult), io.vec(w.pairs.colTouching),
+      io.vec(w.pairs.firstColumnRow);
   io.vec(w.wallHistory), io.vec(w.wallTouching);
   io.vec(w.bodyId), io.vec(w.bodySlot), io.vec(w.sphereId), io.vec(w.sphereSlot), io.pod(w.rebuildsSinceSort);
 }
@@ -198,7 +197,11 @@ World World::loadRestart(const std::string& path) {
   s.maxRadius = r.pod<double>();
   s.worstPairOverlap = r.pod<double>();
   s.worstWallOverlap = r.pod<double>();
-  if (s.listValid && s.pairs.rowStart.size() != ns + 1)
+  const std::size_t np = s.pairs.j.size();
+  if (s.listValid &&
+      (s.pairs.rowStart.size() != ns + 1 || s.pairs.colStart.size() != ns + 1 || s.pairs.firstColumnRow.size() != nb ||
+       s.pairs.pairCol.size() != np || s.pairs.colResult.size() != np || s.pairs.colTouching.size() != np ||
+       s.pairs.touching.size() != np))
     throw std::runtime_error("restart file " + path + ": the contact list does not match the spheres");
   if (s.wallHistory.size() != ns * s.walls.size() || s.wallTouching.size() != s.wallHistory.size())
     throw std::runtime_error("restart file " + path + ": wall history does not match the walls");

@@ -76,6 +76,7 @@ bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell) {
   for (auto* a : {&bodies.x, &bodies.v, &bodies.L, &bodies.w, &bodies.f, &bodies.t, &bodies.invInertia})
     permute(*a, bodyFrom, v3);
   permute(bodies.q, bodyFrom);
+  permute(bodies.spin, bodyFrom);
   permute(bodies.rot, bodyFrom);
   std::vector<double> d;
   for (auto* a : {&bodies.invMass, &bodies.mass, &bodies.minInertia}) permute(*a, bodyFrom, d);
@@ -88,13 +89,11 @@ bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell) {
   }
   for (std::size_t k = 0; k < nb; ++k) bodySlot[bodyId[k]] = static_cast<std::uint32_t>(k);
 
-  for (auto* a : {&spheres.x, &spheres.offset, &spheres.xRef, &spheres.wallF, &spheres.wallT})
-    permute(*a, sphereFrom, v3);
+  for (auto* a : {&spheres.x, &spheres.offset, &spheres.xRef}) permute(*a, sphereFrom, v3);
   for (auto* a : {&spheres.r, &spheres.invR}) permute(*a, sphereFrom, d);
   for (auto* a : {&spheres.body, &sphereId}) permute(*a, sphereFrom, u);
   for (std::uint32_t& b : spheres.body) b = bodyTo[b];
   permute(spheres.material, sphereFrom);
-  permute(spheres.onWall, sphereFrom);
   for (std::size_t k = 0; k < ns; ++k) sphereSlot[sphereId[k]] = static_cast<std::uint32_t>(k);
 
   // Wall history rows move with their spheres.

@@ -101,6 +101,7 @@ std::size_t World::addClump(ClumpTypeId type, const ClumpInit& init) {
   const Eigen::Vector3d moments = t.mass.principalMoments;
   b.L.push_back(rot * moments.cwiseProduct(rot.transpose() * init.angularVelocity));
   b.w.push_back(init.angularVelocity);
+  b.spin.emplace_back();                       // set from ω before any contact pass
   b.f.push_back(t.mass.mass * w.def.gravity);  // until its first contact forces: gravity only
   b.t.push_back(Eigen::Vector3d::Zero());
   b.mass.push_back(t.mass.mass);
@@ -124,9 +125,6 @@ std::size_t World::addClump(ClumpTypeId type, const ClumpInit& init) {
     s.xRef.push_back(s.x.back());
     w.sphereId.push_back(static_cast<std::uint32_t>(s.size() - 1));
     w.sphereSlot.push_back(static_cast<std::uint32_t>(s.size() - 1));
-    s.wallF.push_back(Eigen::Vector3d::Zero());
-    s.wallT.push_back(Eigen::Vector3d::Zero());
-    s.onWall.push_back(0);
     w.maxRadius = std::max(w.maxRadius, t.shape.radii[k]);
   }
   w.resizeWallHistory();
@@ -486,6 +484,7 @@ void World::Impl::ensureReady() {
   skin = def.skinFraction * maxRadius;
   if (!listValid) buildList();
   if (!forcesValid) {
+    for (std::size_t b = 0; b < bodies.size(); ++b) updateSpinRate(b);
     computeForces(false);
     forcesValid = true;
   }

@@ -37,8 +37,14 @@ struct Wall {
 /// Body state, one array per field (structure of arrays). Hot fields first.
 struct Bodies {
   std::vector<Eigen::Vector3d> x, v, L, w, f, t;  ///< COM, velocity, angular momentum, ω, force, torque
-  std::vector<Eigen::Quaterniond> q;              ///< principal frame → world
-  std::vector<Eigen::Matrix3d> rot;               ///< rotation matrix of q; not kept for isotropic bodies
+  /// |ω| and its reciprocal (0 for ω = 0), set with ω in the drift: the rolling torque of every
+  /// contact of the body needs ω̂, and a norm per body is cheaper than one per contact.
+  struct SpinRate {
+    double rate = 0, invRate = 0;
+  };
+  std::vector<SpinRate> spin;
+  std::vector<Eigen::Quaterniond> q;  ///< principal frame → world
+  std::vector<Eigen::Matrix3d> rot;   ///< rotation matrix of q; not kept for isotropic bodies
   std::vector<double> invMass, mass;
   std::vector<Eigen::Vector3d> invInertia;  ///< 1 / principal moments
   std::vector<double> minInertia;           ///< smallest principal moment
@@ -54,26 +60,29 @@ struct Spheres {
   std::vector<double> r, invR;          ///< radius and its reciprocal
   std::vector<std::uint32_t> body;
   std::vector<MaterialId> material;
-  std::vector<Eigen::Vector3d> xRef;          ///< position at the last list build
-  std::vector<Eigen::Vector3d> wallF, wallT;  ///< summed wall force on the sphere, torque on its body
-  std::vector<std::uint8_t> onWall;           ///< touches a wall now (wallF / wallT are valid)
+  std::vector<Eigen::Vector3d> xRef;  ///< position at the last list build
   std::size_t size() const { return x.size(); }
 };
 
-/// Half Verlet list (i < j, rows sorted by j) with per-pair history and per-pair results, plus
-/// its transpose (pairs in which a sphere is j) for the fixed-order gather.
+/// Half Verlet list (i < j, rows sorted by j) with per-pair history, and its transpose: the
+/// column slots of the pairs in which a sphere is j, where each contact leaves j's share.
 struct PairList {
   std::vector<std::uint32_t> rowStart;  ///< per sphere i, into j / history (size spheres + 1)
   std::vector<std::uint32_t> j;
   std::vector<contact::History> history;
-  std::vector<double> rStar, mStar;  ///< reduced radius and mass of the pair
-  /// A contact's results side by side: the gather reads them through an index, one line each.
-  struct Result {
-    Eigen::Vector3d force, torqueI, torqueJ;  ///< on i, on body(i), on body(j)
+  std::vector<double> rStar, mStar;    ///< reduced radius and mass of the pair
+  std::vector<std::uint8_t> touching;  ///< the pair is in contact now
+  /// What a contact does to j: the force on sphere j and the torque on its body.
+  struct ColumnResult {
+    Eigen::Vector3d force, torque;
   };
-  std::vector<Result> result;
-  std::vector<std::uint8_t> touching;
-  std::vector<std::uint32_t> colStart, colPair;  ///< transpose: pairs where a sphere is j
+  std::vector<std::uint32_t> colStart;  ///< per sphere j, into the column slots (size spheres + 1)
+  std::vector<std::uint32_t> pairCol;   ///< pair → its column slot
+  std::vector<ColumnResult> colResult;  ///< column order; valid where colTouching is set
+  std::vector<std::uint8_t> colTouching;
+  /// Per body: the lowest sphere whose row holds a pair with one of its spheres as j (the
+  /// sphere count if none). A body whose rows all start in its thread's block finishes in the pass.
+  std::vector<std::uint32_t> firstColumnRow;
   std::size_t size() const { return j.size(); }
 };
 
@@ -117,15 +126,18 @@ struct World::Impl {
   bool reorderBodies(const Eigen::Vector3d& lo, double cell);
   std::size_t slotOfBody(std::size_t body) const;      // throws std::out_of_range
   std::size_t slotOfSphere(std::size_t sphere) const;  // throws std::out_of_range
-  /// Contact pass and gather per body, then (kick) the second half kick; true: a body went
+  /// Contact forces summed per body, then (kick) the second half kick; true: a body went
   /// non-finite or too fast.
   bool computeForces(bool kick);
-  // Contacts of one sphere with the walls / with the partners of its list row; each returns
-  // the largest overlap / radius it saw. Inlined into the contact pass.
-  // Counts the contacts it computed into `touching`.
-  [[gnu::always_inline]] inline double wallContacts(std::size_t sphere, std::int64_t& touching);
-  [[gnu::always_inline]] inline double pairContacts(std::size_t sphere, std::int64_t& touching);
-  void gatherBody(std::size_t body);
+  // Contacts of one sphere with the walls / with the partners of its list row: each adds what
+  // acts on the sphere's body to force and torque, counts the contacts it computed into
+  // `touching` and returns the largest overlap / radius it saw. Inlined into the contact pass.
+  [[gnu::always_inline]] inline double wallContacts(std::size_t sphere, std::int64_t& touching, Eigen::Vector3d& force,
+                                                    Eigen::Vector3d& torque);
+  [[gnu::always_inline]] inline double pairContacts(std::size_t sphere, std::int64_t& touching, Eigen::Vector3d& force,
+                                                    Eigen::Vector3d& torque);
+  /// Adds the column slots of body b's spheres (their share of lower spheres' row contacts).
+  void addColumns(std::size_t body, Eigen::Vector3d& force, Eigen::Vector3d& torque) const;
   /// Body blocks for `parts` threads (recomputed when the bodies or the thread count changed).
   const std::vector<std::uint32_t>& bodyBlocks(std::size_t parts);
   void partitionBodies(std::size_t parts);
@@ -152,6 +164,10 @@ struct World::Impl {
     }
     const Eigen::Matrix3d& rot = bodies.rot[b];
     bodies.w[b] = rot * (rot.transpose() * bodies.L[b]).cwiseProduct(invI);
+  }
+  void updateSpinRate(std::size_t b) {
+    const double rate = bodies.w[b].norm();
+    bodies.spin[b] = {rate, rate > 0 ? 1 / rate : 0};
   }
   Eigen::Vector3d sphereVelocity(std::size_t s) const {
     const std::uint32_t b = spheres.body[s];

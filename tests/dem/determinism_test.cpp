@@ -1,5 +1,5 @@
-// Results do not depend on the thread count: contacts write their own slots and the gather
-// sums them per body in a fixed order.
+// Results do not depend on the thread count: contacts write their own slots and each body sums
+// its terms in a fixed order, whether it finishes in its thread's pass or after the barrier.
 #include <doctest/doctest.h>
 
 #include "repose/dem/scenarios.h"
@@ -34,6 +34,11 @@ TEST_CASE("dem determinism: 1 and 2 threads give the same state hash (spheres, t
 
 TEST_CASE("dem determinism: 1 and 2 threads give the same state hash (clumps, type C)") {
   CHECK(runBed(1, 5, "type_c") == runBed(2, 5, "type_c"));
+}
+
+TEST_CASE("dem determinism: 1 and 3 threads give the same state hash (clumps, type A)") {
+  // Three blocks: the middle one both receives column pairs from a lower block and sends them on.
+  CHECK(runBed(1, 5, "type_a") == runBed(3, 5, "type_a"));
 }
 
 TEST_CASE("dem determinism: the hash changes when the state does") {

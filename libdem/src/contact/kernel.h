@@ -16,15 +16,16 @@ namespace dem::contact {
 
 /// Geometry and kinematics of one contact between sphere i and partner j (a sphere or a wall).
 struct Contact {
-  Eigen::Vector3d n;                      ///< unit normal from i to j
-  double overlap;                         ///< δn > 0 [m]
-  Eigen::Vector3d vRel;                   ///< velocity of i's material point at the contact minus j's [m/s]
-  double rStar, mStar;                    ///< reduced radius [m] and mass [kg]
-  double leverI, leverJ;                  ///< contact point to body centre of mass [m] (leverJ unused for walls)
-  Eigen::Vector3d omegaI, omegaJ;         ///< body angular velocities [rad/s] (omegaJ of a wall: 0)
-  double inertiaOverDtI, inertiaOverDtJ;  ///< smallest principal moment / Δt (type A guard)
-  double rollingInertia;                  ///< I_r of Ai et al. (type C)
-  bool wall;                              ///< j is a wall: no torque on j
+  Eigen::Vector3d n;                        ///< unit normal from i to j
+  double overlap;                           ///< δn > 0 [m]
+  Eigen::Vector3d vRel;                     ///< velocity of i's material point at the contact minus j's [m/s]
+  double rStar, mStar;                      ///< reduced radius [m] and mass [kg]
+  double leverI, leverJ;                    ///< contact point to body centre of mass [m] (leverJ unused for walls)
+  Eigen::Vector3d omegaI, omegaJ;           ///< body angular velocities [rad/s] (omegaJ of a wall: 0)
+  double rateI, invRateI, rateJ, invRateJ;  ///< |ω| and 1 / |ω| of the bodies (type A; 0 for ω = 0)
+  double inertiaOverDtI, inertiaOverDtJ;    ///< smallest principal moment / Δt (type A guard)
+  double rollingInertia;                    ///< I_r of Ai et al. (type C)
+  bool wall;                                ///< j is a wall: no torque on j
 };
 
 /// Per-contact history: tangential spring δt and the type C rolling spring torque.
@@ -41,8 +42,12 @@ struct Result {
 
 /// The contact law of DESIGN.md, sub-models chosen by `m`. Always inlined into the two contact
 /// loops: the call overhead and the lost common subexpressions cost a third of the loop.
-[[gnu::always_inline]] inline Result contactForce(const Model& m, const PairConstants& p, const Contact& c, History& h,
-                                                  double dt) {
+[[gnu::always_inline]] inline Result contactForce(const Model& m, const PairConstants& pair, const Contact& c,
+                                                  History& history, double dt) {
+  // Local copies: the history is stored once at the end, and a store through a double reference
+  // could otherwise alias the pair constants, making the compiler reload them after each one.
+  const PairConstants p = pair;
+  History h = history;
   // a = √(R* δ) is shared by S_n = 2E*a, S_t = 8G*a and, via √a, by both damping coefficients
   // √(S m*) = √(2E*) √m* √a (paper Eq. 3–8).
   const double a = std::sqrt(c.rStar * c.overlap);
@@ -62,8 +67,9 @@ struct Result {
     r.force += mindlinForce(h.spring, vt, dt, st, ct, p.muStatic * fnLimit);
   }
   if (m.rolling == Rolling::typeA) {
-    r.rollingI = rollingTypeA(p.muRolling, fnLimit, c.leverI, c.omegaI, c.inertiaOverDtI);
-    if (!c.wall) r.rollingJ = rollingTypeA(p.muRolling, fnLimit, c.leverJ, c.omegaJ, c.inertiaOverDtJ);
+    r.rollingI = rollingTypeA(p.muRolling, fnLimit, c.leverI, c.omegaI, c.rateI, c.invRateI, c.inertiaOverDtI);
+    if (!c.wall)
+      r.rollingJ = rollingTypeA(p.muRolling, fnLimit, c.leverJ, c.omegaJ, c.rateJ, c.invRateJ, c.inertiaOverDtJ);
   } else if (m.rolling == Rolling::typeC) {
     projectToTangentPlane(h.rollingSpring, c.n);
     Eigen::Vector3d wr = c.omegaI - c.omegaJ;
@@ -72,6 +78,7 @@ struct Result {
                               m.rollingDampingRatio);
     r.rollingJ = -r.rollingI;
   }
+  history = h;
   return r;
 }
 

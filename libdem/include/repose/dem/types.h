@@ -103,8 +103,12 @@ struct RunResult {
 struct Profile {
   double integrate = 0;           ///< First half kick, drift, rotation, sphere placement, skin test.
   double neighbours = 0;          ///< Cell grid, counting sort, Verlet list rebuild, history carry-over.
-  double contacts = 0;            ///< Sphere–sphere and sphere–wall contact forces.
-  double gather = 0;              ///< Fixed-order sum of contact forces per body, second half kick, guard.
+  /// Sphere–sphere and sphere–wall contact forces, with the sum per body and the second half
+  /// kick of every body whose contacts all lie in its thread's block (all of them on one thread).
+  double contacts = 0;
+  /// After the threads' barrier: the sums and kicks of the bodies with contacts from another
+  /// thread's block, and the guard.
+  double gather = 0;
   std::int64_t steps = 0;         ///< Steps profiled.
   std::int64_t listRebuilds = 0;  ///< Verlet list rebuilds.
   std::int64_t pairsListed = 0;   ///< Verlet-list pairs tested, summed over the steps.
