@@ -402,22 +402,32 @@ json HeapTest::run() {
   const std::vector<std::string> order{"fill", "settle", "lift", "heap_settle"};
   std::size_t next = 0;
   const auto progressFile = ctl_.outDir / "progress.json";
+  std::string restartedWhy;
   if (ctl_.resume && fs::exists(progressFile)) {
     const json p = readJsonFile(progressFile);
     if (p.at("config_hash") != contentHash(c_.json))
       throw std::runtime_error(ctl_.outDir.string() + ": holds a run of a different configuration; cannot resume");
-    result_ = p.at("result");
-    warnings_ = p.at("warnings").get<std::vector<std::string>>();
-    const std::string last = result_["stages"].back().at("name");
-    next = static_cast<std::size_t>(std::find(order.begin(), order.end(), last) - order.begin()) + 1;
-    scene_ = std::make_unique<Scene>(
-        Scene{dem::World::loadRestart((ctl_.outDir / ("stage_" + last + ".restart")).string())});
-    scene_->cylinder = p.at("cylinder");
-    scene_->wallHeight = p.at("wall_height_m");
-    if (ctl_.threads >= 0) scene_->world.setThreads(ctl_.threads);
-    result_["resumed_after"] = last;
-  } else {
+    const json stages = p.at("result").at("stages");
+    const std::string last = stages.back().at("name");
+    try {
+      scene_ = std::make_unique<Scene>(
+          Scene{dem::World::loadRestart((ctl_.outDir / ("stage_" + last + ".restart")).string())});
+      result_ = p.at("result");
+      warnings_ = p.at("warnings").get<std::vector<std::string>>();
+      next = static_cast<std::size_t>(std::find(order.begin(), order.end(), last) - order.begin()) + 1;
+      scene_->cylinder = p.at("cylinder");
+      scene_->wallHeight = p.at("wall_height_m");
+      if (ctl_.threads >= 0) scene_->world.setThreads(ctl_.threads);
+      result_["resumed_after"] = last;
+    } catch (const dem::RestartFormatError& e) {
+      // A run interrupted under an older build: its stages cannot be continued bit for bit, so
+      // the run starts again rather than leaving the user to delete it.
+      restartedWhy = e.what();
+    }
+  }
+  if (!scene_) {
     result_ = {{"repose_version", REPOSE_VERSION}, {"config", c_.json}, {"stages", json::array()}};
+    if (!restartedWhy.empty()) warnings_.push_back(restartedWhy + "; the run was started again from the fill");
   }
   if (c_.vtkSeries) {
     fs::create_directories(ctl_.outDir / "vtk");

@@ -15,7 +15,9 @@ namespace dem {
 
 namespace {
 
+// The last character is the format's version: a change to the saved state bumps it.
 constexpr char kMagic[16] = "REPOSE-DEM-RST3";
+constexpr std::size_t kMagicStem = 14;  // "REPOSE-DEM-RST"
 
 // Raw bytes of plain value types (doubles, Eigen fixed-size vectors, small structs of them): the
 // file is for resuming on the same build and machine, not for exchange.
@@ -157,8 +159,12 @@ World World::loadRestart(const std::string& path) {
   Reader r{in, path};
   char magic[sizeof kMagic];
   in.read(magic, sizeof magic);
-  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
+  if (!in || std::memcmp(magic, kMagic, kMagicStem) != 0)
     throw std::runtime_error("restart file " + path + ": not a Repose DEM restart file (bad magic)");
+  if (std::memcmp(magic, kMagic, sizeof kMagic) != 0)
+    throw RestartFormatError("restart file " + path + ": written by another version of Repose (format " +
+                             std::string(magic + kMagicStem - 3, 4) + ", this build reads " +
+                             std::string(kMagic + kMagicStem - 3, 4) + "); rerun from the start");
   World world(readDef(r));
   const auto nm = r.pod<std::uint64_t>();
   for (std::uint64_t a = 0; a < nm; ++a) world.addMaterial(r.pod<MaterialDef>());

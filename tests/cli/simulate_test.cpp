@@ -103,6 +103,23 @@ TEST_CASE("simulate: an interrupted run leaves an incomplete result and resumes 
   CHECK(plain.exitCode == 2);
   CHECK(plain.err.find("--resume") != std::string::npos);
 
+  // The same interrupted run, as if an older build with another restart format had written it:
+  // the resume starts it again and says why, instead of failing on the file.
+  const auto old = dir / "old";
+  fs::copy(out, old);
+  {
+    std::fstream f(old / "stage_fill.restart", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(14);
+    f.put('2');
+  }
+  const auto restarted = runRepose("simulate '" + cfg.string() + "' --out '" + old.string() + "' --resume --json");
+  REQUIRE_MESSAGE(restarted.exitCode == 0, restarted.err);
+  const json again = json::parse(restarted.out);
+  CHECK(again["complete"] == true);
+  CHECK(again.contains("resumed_after") == false);
+  CHECK(again["stages"].size() == 4);
+  CHECK(again["warnings"].dump().find("written by another version of Repose") != std::string::npos);
+
   const auto resumed = runRepose("simulate '" + cfg.string() + "' --out '" + out.string() + "' --resume --json");
   REQUIRE_MESSAGE(resumed.exitCode == 0, resumed.err);
   const json res = json::parse(resumed.out);

@@ -51,6 +51,22 @@ TEST_CASE("dem restart: a file that is not a restart is rejected with its name")
   CHECK_THROWS_WITH_AS(dem::World::loadRestart(path), doctest::Contains("cannot open"), std::runtime_error);
 }
 
+TEST_CASE("dem restart: a file from another format version is rejected as such, not as garbage") {
+  dem::BedDef def;
+  def.bodies = 8;
+  dem::World world = dem::makeBoxBed(def);
+  const std::string path = tempPath("repose_dem_restart_old_format.bin");
+  world.saveRestart(path);
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(14);
+    f.put('2');  // the format version before the contact-pass change
+  }
+  CHECK_THROWS_WITH_AS(dem::World::loadRestart(path), doctest::Contains("format RST2, this build reads RST3"),
+                       std::runtime_error);
+  std::remove(path.c_str());
+}
+
 TEST_CASE("dem restart: a world saved before its first step resumes exactly too") {
   dem::BedDef def;
   def.bodies = 40;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +17,12 @@
 #include "repose/dem/types.h"
 
 namespace dem {
+
+/// A restart file written by a build whose restart format differs from this one's: nothing is
+/// wrong with the file, but this build cannot resume from it.
+struct RestartFormatError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 /// A multi-sphere DEM world: materials, clump templates, clump instances (bodies), walls.
 /// Build it with the add* calls, then step(). Bodies are numbered in the order they were added,
@@ -112,7 +119,8 @@ class World {
   // --- restart ----------------------------------------------------------------------------
   /// Writes a binary restart file (atomically) from which loadRestart resumes bit-exactly.
   void saveRestart(const std::string& path) const;
-  /// Reads a restart file; throws std::runtime_error naming the file on any mismatch.
+  /// Reads a restart file; throws std::runtime_error naming the file on any mismatch, and
+  /// RestartFormatError when another format version wrote it.
   static World loadRestart(const std::string& path);
 
   struct Impl;
