@@ -407,8 +407,7 @@ json HeapTest::run() {
     const json p = readJsonFile(progressFile);
     if (p.at("config_hash") != contentHash(c_.json))
       throw std::runtime_error(ctl_.outDir.string() + ": holds a run of a different configuration; cannot resume");
-    const json stages = p.at("result").at("stages");
-    const std::string last = stages.back().at("name");
+    const std::string last = p.at("result").at("stages").back().at("name");
     try {
       scene_ = std::make_unique<Scene>(
           Scene{dem::World::loadRestart((ctl_.outDir / ("stage_" + last + ".restart")).string())});
