@@ -5,7 +5,10 @@
 // DEM throughput on a dense bed settling in a box under gravity: arguments are spheres,
 // spheres per clump, OpenMP threads. The bed is a packed lattice of aligned clumps (bounding
 // boxes touching) that has already run 300 steps, so contacts and history are in their steady
-// state. items_per_second is sphere-steps per second of wall-clock time.
+// state. items_per_second is sphere-steps per second of wall-clock time; an iteration is 10 steps
+// of World::advance, as runUntil takes them between its checks.
+constexpr std::int64_t kStepsPerIteration = 10;
+
 static void BM_DemBed(benchmark::State& state) {
   const auto spheres = static_cast<std::size_t>(state.range(0));
   const int perClump = static_cast<int>(state.range(1));
@@ -19,11 +22,11 @@ static void BM_DemBed(benchmark::State& state) {
   def.randomOrientation = false;  // aligned clumps, boxes touching: a dense bed of clumps too
   def.world.threads = static_cast<int>(state.range(2));
   dem::World world = dem::makeBoxBed(def);
-  for (int k = 0; k < 300; ++k) world.step();
+  world.advance(300);
   world.resetProfile();
-  for (auto _ : state) world.step();
+  for (auto _ : state) world.advance(kStepsPerIteration);
   const dem::Profile& p = world.profile();
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(world.sphereCount()));
+  state.SetItemsProcessed(state.iterations() * kStepsPerIteration * static_cast<std::int64_t>(world.sphereCount()));
   state.counters["contacts/sphere"] =
       static_cast<double>(world.contactCount()) / static_cast<double>(world.sphereCount());
   state.counters["rebuild_every"] =

@@ -17,6 +17,10 @@
 // does; the solver's spatial re-sort must then recover the locality of the lattice order.
 namespace {
 
+// An iteration is 10 steps of World::advance, as runUntil takes them between its checks (a body
+// drifts into the next step within the contact pass); items are sphere-steps.
+constexpr std::int64_t kStepsPerIteration = 10;
+
 dem::World movingLattice(int spheres, int threads, bool shuffled) {
   constexpr double r = 0.003, vertical = 2 * r, lateral = 2 * r * 1.02;
   constexpr int layers = 10;
@@ -43,7 +47,7 @@ dem::World movingLattice(int spheres, int threads, bool shuffled) {
     init.velocity = drift;
     world.addClump(ball, init);
   }
-  for (int s = 0; s < 2000; ++s) world.step();  // the columns settle under their weight, untimed
+  world.advance(2000);  // the columns settle under their weight, untimed
   return world;
 }
 
@@ -51,8 +55,8 @@ void BM_DemStepMovingLattice(benchmark::State& state) {
   const int spheres = static_cast<int>(state.range(0));
   dem::World world = movingLattice(spheres, static_cast<int>(state.range(1)), state.range(2) != 0);
   world.resetProfile();
-  for (auto _ : state) world.step();
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(world.sphereCount()));
+  for (auto _ : state) world.advance(kStepsPerIteration);
+  state.SetItemsProcessed(state.iterations() * kStepsPerIteration * static_cast<std::int64_t>(world.sphereCount()));
   const dem::Profile& p = world.profile();
   const double steps = static_cast<double>(std::max<std::int64_t>(1, p.steps));
   state.counters["contacts_per_sphere"] =

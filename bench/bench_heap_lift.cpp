@@ -175,7 +175,7 @@ int run(const Options& o) {
   const dem::WallId cylinder = static_cast<dem::WallId>(world.wallCount() - 1);
 
   const auto presettle = static_cast<long>(std::floor(o.presettleSeconds / dt + 0.5));
-  for (long s = 0; s < presettle; ++s) world.step();
+  world.advance(presettle);
   world.resetProfile();
 
   // Same step count as the deck: floor(lift / dt + 0.5).
@@ -184,9 +184,9 @@ int run(const Options& o) {
   const double cpu0 = cpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   double contactSamples = 0, contactSum = 0;  // mean sphere-sphere contacts, sampled every 100 steps
-  for (long s = 0; s < steps; ++s) {
-    world.step();
-    if (s % 100 == 0) contactSum += static_cast<double>(world.contactCount()), ++contactSamples;
+  for (long s = 0; s < steps; s += 100) {
+    world.advance(std::min(100L, steps - s));  // as runUntil does between its checks
+    contactSum += static_cast<double>(world.contactCount()), ++contactSamples;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu = cpuSeconds() - cpu0;

@@ -3,14 +3,23 @@
 // partner's share into the partner's column slot (no atomics). The pairs in which a sphere is j
 // come from rows of lower spheres, already computed by the time the pass reaches it, so the body
 // adds its column slots and takes its second half kick at once, while its data is in cache. Only
-// a body with a column pair from another thread's block waits for the barrier. Each body sums
-// its terms in the same order whatever the threads: the result does not depend on their number.
+// a body with a column pair from a lower thread's block may have to wait for that block's
+// feeders, the bodies whose rows write other blocks' columns. A thread computes its feeders'
+// contacts first and says so, and the threads never meet at a barrier: in a contiguous block of
+// a spatial order the feeders lie at its end, and a higher block would otherwise wait for the
+// lower one to finish. Each body sums its terms in the same order whatever the threads: the
+// result does not depend on their number.
+// Within World::advance a kicked body also drifts on into the next step in the same pass: no
+// later contact of this step reads it, and the separate drift pass with its fork and join, and
+// the imbalance of its own, is saved.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 
 #include <omp.h>
 
+#include "body_drift.h"
 #include "world_impl.h"
 
 namespace dem {
@@ -176,88 +185,137 @@ void World::Impl::addColumns(std::size_t b, Eigen::Vector3d& force, Eigen::Vecto
   }
 }
 
-bool World::Impl::computeForces(bool kick) {
+std::int64_t World::Impl::computeForces(bool kick, bool driftNext) {
   using clock = std::chrono::steady_clock;
   const std::size_t parts = parallel() ? static_cast<std::size_t>(threads()) : 1;
   const std::vector<std::uint32_t>& blocks = bodyBlocks(parts);
-  // Per block: largest overlap / radius (pair, wall), contacts, a body too fast or not finite.
-  // One cache line each: blocks of different threads must not share one (false sharing).
+  const DriftStep next = driftStep(steps + 1);
+  constexpr std::int64_t none = -1;
+  // Per block: largest overlap / radius (pair, wall), contacts, the lowest body too fast or not
+  // finite, a sphere out of its skin after the next drift. One cache line each: blocks of
+  // different threads must not share one (false sharing).
   struct alignas(64) Tally {
     double worstPair = 0, worstWall = 0;
     std::int64_t pairs = 0, walls = 0;
-    bool bad = false;
+    std::int64_t unstable = none;
+    bool moved = false;
+    double seconds = 0;  // the thread's time on the block, waits excluded
   };
   std::vector<Tally> tally(parts);
   clock::time_point contactsDone;
-  auto finish = [&](std::size_t b, const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
+  // Every contact of body b is computed by now, and no later one reads it: b takes its second
+  // half kick and, within World::advance, goes on at once into the next step's drift.
+  auto finish = [&](std::size_t b, const Eigen::Vector3d& force, const Eigen::Vector3d& torque, Tally& t) {
     bodies.f[b] = force;
     bodies.t[b] = torque;
-    if (!kick) return false;
+    if (!kick) return;
     halfKick(b, dt);
     updateSpin(b);
-    return unstable(b);
+    if (unstable(b) && (t.unstable == none || static_cast<std::int64_t>(b) < t.unstable))
+      t.unstable = static_cast<std::int64_t>(b);
+    if (driftNext) t.moved = driftBody(b, next) || t.moved;
+  };
+  // A block's feeders (bodies whose rows write columns of higher blocks) compute their contacts
+  // first and then publish it: a higher block's body that needs these columns finishes at its turn
+  // if they are done, else after its own block, and waits only if they are still not done then.
+  struct alignas(64) Progress {
+    std::atomic<bool> feedersDone{false};
+  };
+  std::vector<Progress> progress(parts);
+  if (deferredBodies.size() < parts) deferredBodies.resize(parts);
+  auto columnsReady = [&](std::uint32_t b, std::size_t k) {
+    const std::uint32_t first = pairs.firstColumnRow[b], last = pairs.lastColumnRow[b];
+    for (std::size_t m = 0; m < k; ++m) {
+      const auto mStart = static_cast<std::uint32_t>(sphereBegin(blocks[m]));
+      const auto mEnd = static_cast<std::uint32_t>(sphereBegin(blocks[m + 1]));
+      if (first >= mEnd || last < mStart) continue;  // no row of block m writes b's columns
+      if (!progress[m].feedersDone.load(std::memory_order_acquire)) return false;
+    }
+    return true;
+  };
+  // Every term on body b in a fixed order: gravity, each sphere's walls and row pairs (the column
+  // slots come when it finishes).
+  auto bodyContacts = [&](std::uint32_t b, Tally& t, Eigen::Vector3d& force, Eigen::Vector3d& torque) {
+    force = bodies.mass[b] * def.gravity;
+    torque.setZero();
+    const std::uint32_t s0 = bodies.firstSphere[b], s1 = s0 + bodies.sphereCount[b];
+    for (std::uint32_t s = s0; s < s1; ++s) {
+      t.worstWall = std::max(t.worstWall, wallContacts(s, t.walls, force, torque));
+      t.worstPair = std::max(t.worstPair, pairContacts(s, t.pairs, force, torque));
+    }
   };
   // Each thread keeps to its own block of bodies (and their spheres), as in the drift: what one
   // thread writes, the same thread reads next, so the state does not travel between the cores'
   // caches every step.
-  auto work = [&](std::size_t part, std::size_t stride, bool master, bool team) {
+  auto work = [&](std::size_t part, std::size_t stride, bool master) {
     for (std::size_t k = part; k < parts; k += stride) {
+      const clock::time_point blockBegin = clock::now();
+      clock::duration waited{};
       Tally t;  // accumulated locally, stored once
+      std::vector<std::uint32_t>& deferred = deferredBodies[k];
+      deferred.clear();
+      Eigen::Vector3d force, torque;
+      // Feeders first, finished last: their columns may come from any row of the block.
+      for (const std::uint32_t b : feeders[k]) {
+        bodyContacts(b, t, force, torque);
+        bodies.f[b] = force;
+        bodies.t[b] = torque;
+        deferred.push_back(b);
+      }
+      if (parts > 1) progress[k].feedersDone.store(true, std::memory_order_release);
       const std::uint32_t blockStart = static_cast<std::uint32_t>(sphereBegin(blocks[k]));
       for (std::uint32_t b = blocks[k]; b < blocks[k + 1]; ++b) {
-        // Terms in a fixed order: gravity, each sphere's walls and row pairs, the column slots.
-        Eigen::Vector3d force = bodies.mass[b] * def.gravity, torque = Eigen::Vector3d::Zero();
-        const std::uint32_t s0 = bodies.firstSphere[b], s1 = s0 + bodies.sphereCount[b];
-        for (std::uint32_t s = s0; s < s1; ++s) {
-          t.worstWall = std::max(t.worstWall, wallContacts(s, t.walls, force, torque));
-          t.worstPair = std::max(t.worstPair, pairContacts(s, t.pairs, force, torque));
-        }
-        if (pairs.firstColumnRow[b] < blockStart) {  // a lower block's rows write its columns
+        if (feeder[b]) continue;
+        bodyContacts(b, t, force, torque);
+        // The block's lower rows are done (feeders or earlier in this loop); a lower block's may not be.
+        if (pairs.firstColumnRow[b] < blockStart && !columnsReady(b, k)) {
           bodies.f[b] = force;
           bodies.t[b] = torque;
+          deferred.push_back(b);
           continue;
         }
         addColumns(b, force, torque);
-        t.bad = finish(b, force, torque) || t.bad;
+        finish(b, force, torque, t);
       }
+      for (const std::uint32_t b : deferred) {
+        if (!columnsReady(b, k)) {
+          const clock::time_point waitBegin = clock::now();
+          while (!columnsReady(b, k)) cpuRelax();
+          waited += clock::now() - waitBegin;
+        }
+        force = bodies.f[b];
+        torque = bodies.t[b];
+        addColumns(b, force, torque);
+        finish(b, force, torque, t);
+      }
+      if (parts > 1) t.seconds = std::chrono::duration<double>(clock::now() - blockBegin - waited).count();
       tally[k] = t;
     }
-    if (team) {
-#pragma omp barrier
-    }
     if (master) contactsDone = clock::now();
-    for (std::size_t k = part; k < parts; k += stride) {
-      if (k == 0) continue;  // the first block's columns all come from its own rows
-      bool bad = false;
-      const std::uint32_t blockStart = static_cast<std::uint32_t>(sphereBegin(blocks[k]));
-      for (std::uint32_t b = blocks[k]; b < blocks[k + 1]; ++b) {
-        if (pairs.firstColumnRow[b] >= blockStart) continue;
-        Eigen::Vector3d force = bodies.f[b], torque = bodies.t[b];
-        addColumns(b, force, torque);
-        bad = finish(b, force, torque) || bad;
-      }
-      tally[k].bad = tally[k].bad || bad;
-    }
   };
   if (parts == 1) {
-    work(0, 1, true, false);
+    work(0, 1, true);
   } else {
 #pragma omp parallel num_threads(static_cast <int>(parts))
     work(static_cast<std::size_t>(omp_get_thread_num()), static_cast<std::size_t>(omp_get_num_threads()),
-         omp_get_thread_num() == 0, true);
+         omp_get_thread_num() == 0);
   }
-  bool bad = false;
+  std::int64_t unstableBody = none;
   worstPairOverlap = worstWallOverlap = 0;
-  for (const Tally& t : tally) {
+  nextStale = false;
+  if (blockSeconds.size() == parts)
+    for (std::size_t k = 0; k < parts; ++k) blockSeconds[k] += tally[k].seconds;
+  for (const Tally& t : tally) {  // blocks in body order: the first unstable one is the lowest
     worstPairOverlap = std::max(worstPairOverlap, t.worstPair);
     worstWallOverlap = std::max(worstWallOverlap, t.worstWall);
     profile.pairContacts += t.pairs;
     profile.wallContacts += t.walls;
-    bad = bad || t.bad;
+    if (unstableBody == none) unstableBody = t.unstable;
+    nextStale = nextStale || t.moved;
   }
   profile.pairsListed += static_cast<std::int64_t>(pairs.size());
   lastContactsDone = contactsDone;
-  return bad;
+  return unstableBody;
 }
 
 const std::vector<std::uint32_t>& World::Impl::bodyBlocks(std::size_t parts) {
@@ -282,14 +340,43 @@ void World::Impl::partitionBodies(std::size_t parts) {
     for (std::size_t k = s0 * wallStride; k < s1 * wallStride; ++k) w += perContact * wallTouching[k];
     return w;
   };
+  // Shares: equal at first; then each block's measured rate (estimated work per second) since the
+  // last partition sets its next share, half-way from the old one, to damp the host's noise. The
+  // partition never changes the results, only who computes what.
+  const bool sameParts = blocks.size() == parts + 1 && blockShare.size() == parts;
+  if (!sameParts) {
+    blockShare.assign(parts, 1.0 / static_cast<double>(parts));
+  } else if (std::all_of(blockSeconds.begin(), blockSeconds.end(), [](double t) { return t > 0; })) {
+    std::vector<double> rate(parts);
+    double sum = 0;
+    for (std::size_t k = 0; k < parts; ++k) sum += rate[k] = blockShare[k] / blockSeconds[k];
+    for (std::size_t k = 0; k < parts; ++k) blockShare[k] = 0.5 * (blockShare[k] + rate[k] / sum);
+  }
+  blockSeconds.assign(parts, 0);
   std::vector<double> prefix(nb + 1, 0);
   for (std::size_t b = 0; b < nb; ++b) prefix[b + 1] = prefix[b] + weight(b);
   blocks.assign(parts + 1, static_cast<std::uint32_t>(nb));
   blocks[0] = 0;
+  double cumulative = 0;
   for (std::size_t k = 1; k < parts; ++k) {
-    const double target = prefix[nb] * static_cast<double>(k) / static_cast<double>(parts);
+    cumulative += blockShare[k - 1];
+    const double target = prefix[nb] * cumulative;
     blocks[k] = static_cast<std::uint32_t>(std::lower_bound(prefix.begin(), prefix.end(), target) - prefix.begin());
     blocks[k] = std::max(blocks[k], blocks[k - 1]);
+  }
+  // Feeders: a body with a row pair whose j lies beyond its block (rows are sorted by j, so the
+  // last pair of a row tells).
+  feeders.assign(parts, {});
+  feeder.assign(nb, 0);
+  if (!rows) return;
+  for (std::size_t k = 0; k + 1 < parts; ++k) {
+    const std::size_t end = sphereBegin(blocks[k + 1]);
+    for (std::uint32_t b = blocks[k]; b < blocks[k + 1]; ++b) {
+      const std::uint32_t s0 = bodies.firstSphere[b], s1 = s0 + bodies.sphereCount[b];
+      for (std::uint32_t s = s0; s < s1 && !feeder[b]; ++s)
+        feeder[b] = pairs.rowStart[s + 1] > pairs.rowStart[s] && pairs.j[pairs.rowStart[s + 1] - 1] >= end;
+      if (feeder[b]) feeders[k].push_back(b);
+    }
   }
 }
 

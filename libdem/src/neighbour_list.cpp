@@ -147,19 +147,29 @@ void World::Impl::buildList() {
   pairs.pairCol.resize(total);
   pairs.colResult.resize(total);
   pairs.colTouching.resize(total);
-  pairs.firstColumnRow.assign(bodies.size(), static_cast<std::uint32_t>(n));
   rowCount.assign(pairs.colStart.begin(), pairs.colStart.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p) {
       const std::uint32_t j = pairs.j[p], k = rowCount[j]++;
       pairs.pairCol[p] = k;
       pairs.colTouching[k] = pairs.touching[p];
-      std::uint32_t& first = pairs.firstColumnRow[spheres.body[j]];
-      first = std::min(first, static_cast<std::uint32_t>(i));
     }
+  findColumnRows();
   std::copy(spheres.x.begin(), spheres.x.end(), spheres.xRef.begin());
   listValid = true;
   partitionBodies(parallel() ? static_cast<std::size_t>(threads()) : 1);
+}
+
+void World::Impl::findColumnRows() {
+  const std::size_t n = spheres.size();
+  pairs.firstColumnRow.assign(bodies.size(), static_cast<std::uint32_t>(n));
+  pairs.lastColumnRow.assign(bodies.size(), 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p) {
+      const std::uint32_t b = spheres.body[pairs.j[p]], row = static_cast<std::uint32_t>(i);
+      pairs.firstColumnRow[b] = std::min(pairs.firstColumnRow[b], row);
+      pairs.lastColumnRow[b] = std::max(pairs.lastColumnRow[b], row);
+    }
 }
 
 }  // namespace dem

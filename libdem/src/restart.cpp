@@ -209,6 +209,7 @@ World World::loadRestart(const std::string& path) {
        s.pairs.pairCol.size() != np || s.pairs.colResult.size() != np || s.pairs.colTouching.size() != np ||
        s.pairs.touching.size() != np))
     throw std::runtime_error("restart file " + path + ": the contact list does not match the spheres");
+  if (s.listValid) s.findColumnRows();  // lastColumnRow is derived, not stored
   if (s.wallHistory.size() != ns * s.walls.size() || s.wallTouching.size() != s.wallHistory.size())
     throw std::runtime_error("restart file " + path + ": wall history does not match the walls");
   // Old list buffers are scratch: the carried history lives in `pairs`.

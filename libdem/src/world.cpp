@@ -215,25 +215,38 @@ void World::setThreads(int threads) {
 // --- running ----------------------------------------------------------------------------
 
 void World::step() {
+  advance(1);
+}
+
+void World::advance(std::int64_t steps) {
+  if (steps < 0) throw std::invalid_argument("advance: steps must be >= 0, got " + std::to_string(steps));
+  if (steps == 0) return;
   Impl& w = *impl_;
   w.ensureReady();
   using clock = std::chrono::steady_clock;
-  const auto t0 = clock::now();
-  const bool stale = w.driftAndPlace();
-  const auto t1 = clock::now();
-  if (stale) w.buildList();
-  const auto t2 = clock::now();
-  const bool flagged = w.computeForces(true);
-  w.time += w.dt;
-  ++w.steps;
-  w.guard(flagged);
-  const auto t3 = clock::now();
   auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
-  w.profile.integrate += sec(t0, t1);
-  w.profile.neighbours += sec(t1, t2);
-  w.profile.contacts += sec(t2, w.lastContactsDone);
-  w.profile.gather += sec(w.lastContactsDone, t3);
-  ++w.profile.steps;
+  const auto t0 = clock::now();
+  bool stale = w.driftAndPlace();  // the first step's drift; the others' run in the contact pass
+  w.profile.integrate += sec(t0, clock::now());
+  for (std::int64_t k = 0; k < steps; ++k) {
+    const bool last = k + 1 == steps;
+    const auto t1 = clock::now();
+    if (stale) w.buildList();
+    const auto t2 = clock::now();
+    const std::int64_t unstable = w.computeForces(true, !last);
+    w.time += w.dt;
+    ++w.steps;
+    w.guard(unstable);
+    if (!last) {
+      w.moveWalls();  // the rest of the next step's drift
+      stale = w.nextStale || !w.listValid;
+    }
+    const auto t3 = clock::now();
+    w.profile.neighbours += sec(t1, t2);
+    w.profile.contacts += sec(t2, w.lastContactsDone);
+    w.profile.gather += sec(w.lastContactsDone, t3);
+    ++w.profile.steps;
+  }
 }
 
 RunResult World::runUntil(const std::function<bool(const World&)>& stop, double maxTime, int checkEvery) {
@@ -244,8 +257,9 @@ RunResult World::runUntil(const std::function<bool(const World&)>& stop, double 
   const double start = time();
   const std::int64_t maxSteps = static_cast<std::int64_t>(std::ceil(maxTime / impl_->dt - 1e-9));
   while (r.steps < maxSteps) {
-    step();
-    ++r.steps;
+    const std::int64_t chunk = std::min<std::int64_t>(checkEvery, maxSteps - r.steps);
+    advance(chunk);
+    r.steps += chunk;
     if (r.steps % checkEvery == 0 && stop(*this)) {
       r.reason = StopReason::criterion;
       break;

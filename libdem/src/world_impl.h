@@ -80,11 +80,20 @@ struct PairList {
   std::vector<std::uint32_t> pairCol;   ///< pair → its column slot
   std::vector<ColumnResult> colResult;  ///< column order; valid where colTouching is set
   std::vector<std::uint8_t> colTouching;
-  /// Per body: the lowest sphere whose row holds a pair with one of its spheres as j (the
-  /// sphere count if none). A body whose rows all start in its thread's block finishes in the pass.
-  std::vector<std::uint32_t> firstColumnRow;
+  /// Per body: the lowest and the highest sphere whose row holds a pair with one of its spheres
+  /// as j (the sphere count and 0 if none). A body whose column rows all lie in its thread's
+  /// block finishes in the pass; one with rows in a lower block, once that block has passed them.
+  std::vector<std::uint32_t> firstColumnRow, lastColumnRow;
   std::size_t size() const { return j.size(); }
 };
+
+/// Tells the core that this is a spin-wait loop (x86 `pause`), which frees the pipeline for the
+/// other hardware thread and avoids the memory-order flush when the loop ends.
+inline void cpuRelax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
 
 struct World::Impl {
   WorldDef def;
@@ -104,6 +113,15 @@ struct World::Impl {
   std::vector<std::uint32_t> bodyId, bodySlot, sphereId, sphereSlot;  ///< slot → id, id → slot
   std::int64_t rebuildsSinceSort = 0;
   std::vector<std::uint32_t> blocks;  ///< body blocks of the threads: [blocks[k], blocks[k+1])
+  /// Per block: its share of the estimated work at the next partition, and the seconds its thread
+  /// spent on it since the last one (waits excluded). The cost estimate misses what the other
+  /// core's cache adds to a block's boundary bodies; the measured rates correct the shares.
+  std::vector<double> blockShare, blockSeconds;
+  std::vector<std::vector<std::uint32_t>> deferredBodies;  ///< per block: bodies finished after the block's others
+  /// Per block: the bodies whose rows write columns of a higher block (forces.cpp), and per body
+  /// whether it is one.
+  std::vector<std::vector<std::uint32_t>> feeders;
+  std::vector<std::uint8_t> feeder;
   double dt = 0, invDt = 0, time = 0;
   std::int64_t steps = 0;
   bool forcesValid = false;  ///< forces of the current state computed (false only before the first step)
@@ -120,15 +138,30 @@ struct World::Impl {
   void freezeTimeStep();
   void ensureReady();    // time step, list and initial forces
   bool driftAndPlace();  // first half kick, drift, rotation, sphere positions; true: list is stale
-  void buildList();      // cell grid and Verlet list, history carried over
+  /// What the drift of one step needs: Δt, the squared skin test distance, and whether single
+  /// spheres renormalise their quaternion in this step.
+  struct DriftStep {
+    double h, limit;
+    bool renormalise;
+  };
+  DriftStep driftStep(std::int64_t stepIndex) const;  // body_drift.h
+  /// One body's drift for the step `d` (body_drift.h); true: one of its spheres left its skin.
+  [[gnu::always_inline]] inline bool driftBody(std::size_t b, const DriftStep& d);
+  void moveWalls() {
+    for (Wall& w : walls) w.point += dt * w.velocity;
+  }
+  void buildList();       // cell grid and Verlet list, history carried over
+  void findColumnRows();  // PairList::firstColumnRow and lastColumnRow from the rows
   /// Puts bodies and spheres in Morton order of their cells (lo, cell: the grid) and renumbers
   /// the old list in oldPairs; false if the order was already right.
   bool reorderBodies(const Eigen::Vector3d& lo, double cell);
   std::size_t slotOfBody(std::size_t body) const;      // throws std::out_of_range
   std::size_t slotOfSphere(std::size_t sphere) const;  // throws std::out_of_range
-  /// Contact forces summed per body, then (kick) the second half kick; true: a body went
-  /// non-finite or too fast.
-  bool computeForces(bool kick);
+  /// Contact forces summed per body, then (kick) the second half kick and (driftNext) the next
+  /// step's drift of each body as soon as it is kicked. Returns the lowest body that went
+  /// non-finite or too fast in the kick, −1 if none; with driftNext, sets nextStale.
+  std::int64_t computeForces(bool kick, bool driftNext = false);
+  bool nextStale = false;  ///< the drift within the last contact pass left a sphere outside its skin
   // Contacts of one sphere with the walls / with the partners of its list row: each adds what
   // acts on the sphere's body to force and torque, counts the contacts it computed into
   // `touching` and returns the largest overlap / radius it saw. Inlined into the contact pass.
@@ -143,15 +176,14 @@ struct World::Impl {
   void partitionBodies(std::size_t parts);
   /// First sphere of body b; the sphere count for b = bodies.size().
   std::size_t sphereBegin(std::size_t b) const { return b < bodies.size() ? bodies.firstSphere[b] : spheres.size(); }
-  void guard(bool bodyFlagged) const;  // instability check; throws with the reason
+  void guard(std::int64_t unstableBody) const;  // instability check; throws with the reason
   void resizeWallHistory();
   void halfKick(std::size_t b, double h) {
     bodies.v[b] += (0.5 * h * bodies.invMass[b]) * bodies.f[b];
     bodies.L[b] += (0.5 * h) * bodies.t[b];
   }
   /// Body b moves faster than maxSpeed or its state is not finite: a finite, bounded v keeps x
-  /// finite, and a NaN or overflowing ω fails the second test. The kick flags with it and the
-  /// guard finds the body with it.
+  /// finite, and a NaN or overflowing ω fails the second test. The kick flags the body with it.
   bool unstable(std::size_t b) const {
     return !(bodies.v[b].squaredNorm() <= def.maxSpeed * def.maxSpeed) || !(bodies.w[b].squaredNorm() < 1e300);
   }

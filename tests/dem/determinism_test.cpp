@@ -1,23 +1,32 @@
 // Results do not depend on the thread count: contacts write their own slots and each body sums
-// its terms in a fixed order, whether it finishes in its thread's pass or after the barrier.
+// its terms in a fixed order, whether it finishes at its turn or after its thread's block.
+#include <algorithm>
+#include <cstdint>
+
 #include <doctest/doctest.h>
 
 #include "repose/dem/scenarios.h"
 
 namespace {
 
-std::uint64_t runBed(int threads, int spheresPerClump, const char* rolling) {
+// A granular gas of 600 spheres in a box, every loop parallel even for this small bed.
+dem::BedDef gasBed(int threads, int spheresPerClump) {
   dem::BedDef def;
-  def.bodies = 600 / spheresPerClump;
+  def.bodies = static_cast<std::size_t>(600 / spheresPerClump);
   def.spheresPerClump = spheresPerClump;
   def.radius = 2e-3;
   def.spacing = 1.02;
   def.initialSpeed = 3.0;
   def.world.threads = threads;
-  def.world.parallelThreshold = 0;  // every loop parallel, even for this small bed
+  def.world.parallelThreshold = 0;
+  return def;
+}
+
+std::uint64_t runBed(int threads, int spheresPerClump, const char* rolling) {
+  dem::BedDef def = gasBed(threads, spheresPerClump);
   def.world.contact.rolling = rolling;
   dem::World world = dem::makeBoxBed(def);
-  std::size_t contactSteps = 0;  // a granular gas: contacts come and go, count them all
+  std::size_t contactSteps = 0;  // contacts come and go, count them all
   for (int k = 0; k < 3000; ++k) {
     world.step();
     contactSteps += world.contactCount();
@@ -26,7 +35,31 @@ std::uint64_t runBed(int threads, int spheresPerClump, const char* rolling) {
   return world.stateHash();
 }
 
+// The same bed with one box face moving, run by step() (chunk 0) or by advance(chunk): a body
+// drifts into the next step within the contact pass, and the walls move after it.
+std::uint64_t runMovingBed(int threads, std::int64_t chunk) {
+  const dem::BedDef def = gasBed(threads, 5);
+  dem::World world = dem::makeBoxBed(def);
+  world.setWallVelocity(0, {0.02, 0.03, 0.05});
+  constexpr std::int64_t total = 3000;
+  if (chunk == 0)
+    for (std::int64_t k = 0; k < total; ++k) world.step();
+  else
+    for (std::int64_t done = 0; done < total; done += chunk) world.advance(std::min(chunk, total - done));
+  CHECK(world.stepCount() == total);
+  CHECK(world.profile().listRebuilds > 20);  // the list changes within the chunks
+  return world.stateHash();
+}
+
 }  // namespace
+
+TEST_CASE("dem determinism: advance(n) gives the bits of n calls of step()") {
+  const std::uint64_t stepped = runMovingBed(1, 0);
+  CHECK(runMovingBed(1, 3000) == stepped);
+  CHECK(runMovingBed(1, 7) == stepped);
+  CHECK(runMovingBed(2, 3000) == stepped);
+  CHECK(runMovingBed(3, 100) == stepped);
+}
 
 TEST_CASE("dem determinism: 1 and 2 threads give the same state hash (spheres, type A)") {
   CHECK(runBed(1, 1, "type_a") == runBed(2, 1, "type_a"));

@@ -68,6 +68,32 @@ TEST_CASE("dem world: a time step far too large stops the run with advice to red
                        std::runtime_error);
 }
 
+TEST_CASE("dem world: a body faster than maxSpeed stops the run, named by its public number") {
+  // Body 0 is added first but lies in the highest cell, so the spatial re-sort stores it last:
+  // the message must still call it body 0, and advance() must stop at the step it went too fast.
+  for (const bool chunked : {false, true}) {
+    dem::WorldDef def;
+    def.maxSpeed = 1;
+    def.gravity.setZero();
+    dem::World w(def);
+    const auto m = w.addMaterial({});
+    const auto t = w.addClumpType({{Eigen::Vector3d::Zero()}, {1e-3}}, m);
+    w.addClump(t, dem::Pose{Eigen::Vector3d(0.5, 0.5, 0.5)});
+    w.addClump(t, dem::Pose{Eigen::Vector3d(0, 0, 0)});
+    w.addClump(t, dem::Pose{Eigen::Vector3d(0.01, 0, 0)});
+    w.setBodyVelocity(0, {2, 0, 0}, Eigen::Vector3d::Zero());
+    std::string message;
+    try {
+      chunked ? w.advance(50) : w.step();
+    } catch (const std::runtime_error& e) {
+      message = e.what();
+    }
+    CHECK(message.find("at step 1 (t = ") != std::string::npos);
+    CHECK(message.find("body 0 moves at 2") != std::string::npos);
+    CHECK(w.stepCount() == 1);
+  }
+}
+
 TEST_CASE("dem world: a clump keeps its template geometry and reports its pose back") {
   dem::World w;
   const auto m = w.addMaterial({});

@@ -48,8 +48,8 @@ struct WorldDef {
   int threads = 0;                ///< OpenMP threads; 0: the OpenMP default.
   std::size_t parallelThreshold = 1024;  ///< Worlds with fewer spheres run on one thread (same results).
   int reorderEvery = 8;  ///< Spatial re-sort of the bodies in memory every N list rebuilds (0: never), > = 0.
-  double maxOverlapFraction = 0.25;      ///< Guard: overlap / smaller radius beyond this stops the run.
-  double maxSpeed = 100;                 ///< Guard: a body faster than this [m/s] stops the run.
+  double maxOverlapFraction = 0.25;  ///< Guard: overlap / smaller radius beyond this stops the run.
+  double maxSpeed = 100;             ///< Guard: a body faster than this [m/s] stops the run.
 };
 
 /// Position and orientation of a clump's own (template) frame in the world.
@@ -101,13 +101,15 @@ struct RunResult {
 
 /// Wall-clock time spent per stage of World::step, accumulated [s].
 struct Profile {
-  double integrate = 0;           ///< First half kick, drift, rotation, sphere placement, skin test.
-  double neighbours = 0;          ///< Cell grid, counting sort, Verlet list rebuild, history carry-over.
-  /// Sphere–sphere and sphere–wall contact forces, with the sum per body and the second half
-  /// kick of every body whose contacts all lie in its thread's block (all of them on one thread).
+  /// First half kick, drift, rotation, sphere placement, skin test: the drift pass, which runs
+  /// for the first step of each World::advance only (the others drift in the contact pass).
+  double integrate = 0;
+  double neighbours = 0;  ///< Cell grid, counting sort, Verlet list rebuild, history carry-over.
+  /// Sphere–sphere and sphere–wall contact forces, with the sum per body and its second half
+  /// kick, and within World::advance its drift into the next step: the first thread's block.
   double contacts = 0;
-  /// After the threads' barrier: the sums and kicks of the bodies with contacts from another
-  /// thread's block, and the guard.
+  /// After the first thread's block: waiting for the other threads' blocks (the end of the
+  /// parallel pass), and the guard.
   double gather = 0;
   std::int64_t steps = 0;         ///< Steps profiled.
   std::int64_t listRebuilds = 0;  ///< Verlet list rebuilds.

@@ -64,6 +64,11 @@ class World {
   /// One time step (velocity Verlet + symmetric free-rotor splitting, docs/DEM.md). Throws
   /// std::runtime_error when the run goes unstable (NaN, excessive overlap or speed).
   void step();
+  /// `steps` time steps, bit for bit the same as as many calls of step() but faster: between
+  /// the calls of one advance a body goes on into the next step's drift as soon as its forces
+  /// are complete, in the same pass. The state is the synchronised one again when it returns;
+  /// if it throws, the unstable step's bodies may be drifted into the next one.
+  void advance(std::int64_t steps);
   /// Steps until `stop(world)` returns true (checked every `checkEvery` steps) or `maxTime` [s]
   /// of simulated time has passed in this call.
   RunResult runUntil(const std::function<bool(const World&)>& stop, double maxTime, int checkEvery = 100);

@@ -1,0 +1,88 @@
+// One body's part of a step's first phase: the first half kick, the drift, the rotation, the
+// sphere positions and the skin test. Shared by the drift pass (integrator.cpp) and the contact
+// pass, which drifts a body on into the next step as soon as it has taken its second half kick
+// (forces.cpp, World::advance).
+#pragma once
+
+#include <cstdint>
+
+#include "small_angle.h"
+#include "world_impl.h"
+
+namespace dem {
+
+namespace drift_detail {
+
+// Rotation about principal axis k by the angle φ = h L_k / I_k: the body turns by +φ, the body
+// components of L by −φ. Only the half angle's sine and cosine are evaluated; those of φ follow.
+inline void rotateAbout(int k, double h, Eigen::Quaterniond& q, Eigen::Vector3d& lBody, const Eigen::Vector3d& invI) {
+  const SinCos half = sinCos(0.5 * h * lBody[k] * invI[k]);
+  const double c = half.cos * half.cos - half.sin * half.sin, s = 2 * half.sin * half.cos;
+  const int a = (k + 1) % 3, b = (k + 2) % 3;
+  const double la = lBody[a], lb = lBody[b];
+  lBody[a] = c * la + s * lb;
+  lBody[b] = -s * la + c * lb;
+  Eigen::Quaterniond r(half.cos, 0, 0, 0);
+  r.vec()[k] = half.sin;
+  q = q * r;
+}
+
+}  // namespace drift_detail
+
+inline World::Impl::DriftStep World::Impl::driftStep(std::int64_t stepIndex) const {
+  // (skin / 2)²: a sphere moved that far needs a new list. The quaternions of single spheres are
+  // renormalised every 256th step.
+  return {dt, 0.25 * skin * skin, (stepIndex & 255) == 0};
+}
+
+inline bool World::Impl::driftBody(std::size_t b, const DriftStep& d) {
+  const double h = d.h;
+  halfKick(b, h);
+  const Eigen::Vector3d x = bodies.x[b] + h * bodies.v[b];
+  bodies.x[b] = x;
+  const Eigen::Vector3d& invI = bodies.invInertia[b];
+  Eigen::Quaterniond q = bodies.q[b];
+  const std::uint32_t s0 = bodies.firstSphere[b];
+  if (bodies.isotropic[b]) {
+    // ω = L / I is constant over the drift: one exact rotation by |ω| h about ω̂. A single
+    // sphere sits at its centre of mass, so neither its position nor the physics depends on
+    // the orientation, and its rotation matrix is not kept (world_impl.h).
+    const Eigen::Vector3d w = bodies.L[b] * invI[0];
+    const Eigen::Vector3d halfAngle = 0.5 * h * w;
+    const CosSinc cs = cosSinc(halfAngle.squaredNorm());
+    Eigen::Quaterniond r;
+    r.w() = cs.cos;
+    r.vec() = cs.sinc * halfAngle;
+    q = r * q;
+    // r is a unit quaternion to rounding: renormalising every 256 steps keeps |q| − 1 at
+    // rounding level and takes a square root and a division out of this path.
+    if (d.renormalise) q.normalize();
+    bodies.q[b] = q;
+    bodies.w[b] = w;
+    updateSpinRate(b);
+    spheres.x[s0] = x;
+    return (x - spheres.xRef[s0]).squaredNorm() > d.limit;
+  }
+  Eigen::Vector3d lBody = bodies.rot[b].transpose() * bodies.L[b];
+  drift_detail::rotateAbout(0, 0.5 * h, q, lBody, invI);
+  drift_detail::rotateAbout(1, 0.5 * h, q, lBody, invI);
+  drift_detail::rotateAbout(2, h, q, lBody, invI);
+  drift_detail::rotateAbout(1, 0.5 * h, q, lBody, invI);
+  drift_detail::rotateAbout(0, 0.5 * h, q, lBody, invI);
+  q.normalize();
+  bodies.q[b] = q;
+  const Eigen::Matrix3d rot = q.toRotationMatrix();
+  bodies.rot[b] = rot;
+  bodies.w[b] = rot * lBody.cwiseProduct(invI);
+  updateSpinRate(b);
+  const std::uint32_t s1 = s0 + bodies.sphereCount[b];
+  bool far = false;
+  for (std::uint32_t s = s0; s < s1; ++s) {
+    const Eigen::Vector3d xs = x + rot * spheres.offset[s];
+    spheres.x[s] = xs;
+    far = far || (xs - spheres.xRef[s]).squaredNorm() > d.limit;
+  }
+  return far;
+}
+
+}  // namespace dem
