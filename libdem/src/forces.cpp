@@ -254,9 +254,9 @@ std::int64_t World::Impl::computeForces(bool kick, bool driftNext) {
       Tally t;  // accumulated locally, stored once
       std::vector<std::uint32_t>& deferred = deferredBodies[k];
       deferred.clear();
-      Eigen::Vector3d force, torque;
       // Feeders first, finished last: their columns may come from any row of the block.
       for (const std::uint32_t b : feeders[k]) {
+        Eigen::Vector3d force, torque;  // per body: kept in registers
         bodyContacts(b, t, force, torque);
         bodies.f[b] = force;
         bodies.t[b] = torque;
@@ -266,6 +266,7 @@ std::int64_t World::Impl::computeForces(bool kick, bool driftNext) {
       const std::uint32_t blockStart = static_cast<std::uint32_t>(sphereBegin(blocks[k]));
       for (std::uint32_t b = blocks[k]; b < blocks[k + 1]; ++b) {
         if (feeder[b]) continue;
+        Eigen::Vector3d force, torque;  // per body: kept in registers
         bodyContacts(b, t, force, torque);
         // The block's lower rows are done (feeders or earlier in this loop); a lower block's may not be.
         if (pairs.firstColumnRow[b] < blockStart && !columnsReady(b, k)) {
@@ -283,8 +284,7 @@ std::int64_t World::Impl::computeForces(bool kick, bool driftNext) {
           while (!columnsReady(b, k)) cpuRelax();
           waited += clock::now() - waitBegin;
         }
-        force = bodies.f[b];
-        torque = bodies.t[b];
+        Eigen::Vector3d force = bodies.f[b], torque = bodies.t[b];
         addColumns(b, force, torque);
         finish(b, force, torque, t);
       }
