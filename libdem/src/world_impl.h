@@ -82,7 +82,8 @@ struct PairList {
   std::vector<std::uint8_t> colTouching;
   /// Per body: the lowest and the highest sphere whose row holds a pair with one of its spheres
   /// as j (the sphere count and 0 if none). A body whose column rows all lie in its thread's
-  /// block finishes in the pass; one with rows in a lower block, once that block has passed them.
+  /// block finishes at its turn; one with rows in a lower block, once that block's feeders are
+  /// done (forces.cpp).
   std::vector<std::uint32_t> firstColumnRow, lastColumnRow;
   std::size_t size() const { return j.size(); }
 };
