@@ -270,8 +270,12 @@ Analysis analyze(const Matrix& actual, const std::vector<double>& y, const std::
   if (dfPure > 0 && dfRes > dfPure) {
     const double ssPure = ssAboutGroupMeans(y, group, groups);
     const std::size_t dfLack = dfRes - dfPure;
+    // Replicates that agree exactly leave no error to test against: F would be infinite and p
+    // zero. That is what repeated deterministic runs give (a simulation rerun with the same
+    // seed, or one run shared by two equal design rows), and they are not replicates: no test.
+    const std::size_t dfTest = ssPure > 0 ? dfPure : 0;
     a.anova.push_back(
-        anovaRow("Lack of Fit", std::max(fit.sse - ssPure, 0.0), dfLack, ssPure / static_cast<double>(dfPure), dfPure));
+        anovaRow("Lack of Fit", std::max(fit.sse - ssPure, 0.0), dfLack, ssPure / static_cast<double>(dfPure), dfTest));
     a.anova.push_back(anovaRow("Pure Error", ssPure, dfPure, 0, 0));
   }
   const std::size_t dfTotal = intercept ? n - 1 : n;

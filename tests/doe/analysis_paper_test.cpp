@@ -186,6 +186,20 @@ TEST_CASE("analysis reports lack of fit and pure error when runs are replicated"
   CHECK(lack.p < 0.03);
 }
 
+TEST_CASE("analysis gives no lack-of-fit test when the replicates agree exactly") {
+  // Two equal design rows that share one deterministic run: zero pure error, so F and p are
+  // undefined rather than infinite and zero.
+  const doe::Matrix x{{-1}, {-1}, {0.5}, {1}};
+  const std::vector<double> y{0.1, 0.1, 2.45, 4.1};
+  const auto a = doe::analyze(x, y, {{"A", -1, 1}}, doe::ModelTerms::linear({"A"}));
+  const auto& lack = row(a, "Lack of Fit");
+  CHECK(row(a, "Pure Error").ss == 0);
+  CHECK(lack.df == 1);
+  CHECK(lack.ss == doctest::Approx(row(a, "Residual").ss));
+  CHECK(std::isnan(lack.F));
+  CHECK(std::isnan(lack.p));
+}
+
 TEST_CASE("analysis refuses constant responses, too few runs and aliased terms with clear messages") {
   const std::vector<doe::Factor> f{{"A", -1, 1}, {"B", -1, 1}};
   const doe::Matrix square{{-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
