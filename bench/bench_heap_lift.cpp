@@ -8,7 +8,10 @@
 // Options: --lift-s (lifted time [s], 0.5), --presettle-s (untimed steps with the cylinder at
 // rest before the lift, so that Repose builds its own contact history, [s], 0.01),
 // --compare-dump (LIGGGHTS' final dump: its heap summary is printed next to Repose's),
-// --parallel-threshold (WorldDef::parallelThreshold: loops over fewer items run on one thread).
+// --parallel-threshold (WorldDef::parallelThreshold: loops over fewer items run on one thread),
+// --interleave N (with --threads T > 1: the lift alternates between 1 and T threads every N steps
+// and times each count apart, so that both see the same mix of heap states and the same minutes
+// of a noisy host; the results do not depend on the thread count, so the heap is the same).
 // Plain argument parsing: this is a benchmark driver, not a repose subcommand.
 
 #include <omp.h>
@@ -17,8 +20,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <map>
 #include <stdexcept>
@@ -41,6 +46,7 @@ struct Options {
   std::string caseName, dump, templ, compareDump;
   int threads = 1;
   long parallelThreshold = -1;  // -1: libdem's default
+  long interleave = 0;          // steps per chunk of alternating thread counts; 0: off
   double liftSeconds = 0.5, presettleSeconds = 0.01;
   bool json = false;
 };
@@ -63,6 +69,8 @@ Options parse(int argc, char** argv) {
       o.threads = std::stoi(value());
     else if (a == "--parallel-threshold")
       o.parallelThreshold = std::stol(value());
+    else if (a == "--interleave")
+      o.interleave = std::stol(value());
     else if (a == "--lift-s")
       o.liftSeconds = std::stod(value());
     else if (a == "--presettle-s")
@@ -75,6 +83,8 @@ Options parse(int argc, char** argv) {
   if (o.dump.empty()) throw std::invalid_argument("--dump (the LIGGGHTS settled packing) is required");
   if (o.caseName == "clumps" && o.templ.empty()) throw std::invalid_argument("--case clumps needs --template");
   if (o.threads < 1) throw std::invalid_argument("--threads must be >= 1");
+  if (o.interleave < 0 || (o.interleave > 0 && o.threads < 2))
+    throw std::invalid_argument("--interleave needs a step count >= 1 and --threads >= 2");
   return o;
 }
 
@@ -184,9 +194,22 @@ int run(const Options& o) {
   const double cpu0 = cpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   double contactSamples = 0, contactSum = 0;  // mean sphere-sphere contacts, sampled every 100 steps
-  for (long s = 0; s < steps; s += 100) {
-    world.advance(std::min(100L, steps - s));  // as runUntil does between its checks
-    contactSum += static_cast<double>(world.contactCount()), ++contactSamples;
+  // Per thread count of the interleaved run (index 0: 1 thread, 1: o.threads): steps and seconds.
+  long chunkSteps[2] = {0, 0};
+  double chunkWall[2] = {0, 0};
+  const long chunk = o.interleave > 0 ? o.interleave : steps;
+  for (long c = 0, s = 0; s < steps; ++c) {
+    const int which = o.interleave > 0 ? static_cast<int>(c % 2) : 1;
+    if (o.interleave > 0) world.setThreads(which == 0 ? 1 : o.threads);
+    const long begin = s, end = std::min(steps, s + chunk);
+    const auto c0 = std::chrono::steady_clock::now();
+    for (; s < end; s += 100) {
+      world.advance(std::min(100L, end - s));  // as runUntil does between its checks
+      contactSum += static_cast<double>(world.contactCount()), ++contactSamples;
+    }
+    s = end;
+    chunkWall[which] += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+    chunkSteps[which] += end - begin;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu = cpuSeconds() - cpu0;
@@ -194,6 +217,18 @@ int run(const Options& o) {
   std::vector<Eigen::Vector3d> x(world.sphereCount());
   for (std::size_t s = 0; s < x.size(); ++s) x[s] = world.spherePosition(s);
   const HeapSummary mine = summarise(x);
+  // FNV-1a over the bits of every sphere centre and body velocity: two runs with the same digest
+  // computed the same state to the last bit (a change meant to keep the results can show it here).
+  std::uint64_t digest = 1469598103934665603ULL;
+  auto mix = [&digest](const Eigen::Vector3d& v) {
+    for (int a = 0; a < 3; ++a) {
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &v[a], sizeof bits);
+      for (int k = 0; k < 8; ++k) digest = (digest ^ ((bits >> (8 * k)) & 0xff)) * 1099511628211ULL;
+    }
+  };
+  for (const Eigen::Vector3d& xs : x) mix(xs);
+  for (std::size_t b = 0; b < world.bodyCount(); ++b) mix(world.bodyVelocity(b));
   std::string theirs = "null";
   if (!o.compareDump.empty()) {
     std::vector<Eigen::Vector3d> y;
@@ -203,6 +238,18 @@ int run(const Options& o) {
   const dem::Profile& p = world.profile();
   const double n = static_cast<double>(world.sphereCount());
   const double rate = n * static_cast<double>(steps) / wall;
+  std::string interleaved = "null";
+  if (o.interleave > 0) {
+    const double rate1 = n * static_cast<double>(chunkSteps[0]) / chunkWall[0];
+    const double rateT = n * static_cast<double>(chunkSteps[1]) / chunkWall[1];
+    char buffer[400];
+    std::snprintf(buffer, sizeof buffer,
+                  "{\"chunk_steps\": %ld, \"threads\": [1, %d], \"steps\": [%ld, %ld], \"wall_s\": [%.3f, %.3f], "
+                  "\"sphere_steps_per_s\": [%.4e, %.4e], \"speedup\": %.3f}",
+                  o.interleave, o.threads, chunkSteps[0], chunkSteps[1], chunkWall[0], chunkWall[1], rate1, rateT,
+                  rateT / rate1);
+    interleaved = buffer;
+  }
   auto perStep = [&p](std::int64_t total) { return static_cast<double>(total) / static_cast<double>(p.steps); };
   if (o.json) {
     std::printf(
@@ -211,12 +258,12 @@ int run(const Options& o) {
         "\"sphere_steps_per_s\": %.4e, \"profile_s\": {\"integrate\": %.3f, \"neighbours\": %.3f, \"contacts\": %.3f, "
         "\"gather\": %.3f}, "
         "\"list_rebuilds\": %lld, \"contacts_per_sphere\": %.3f, \"per_step\": {\"listed_pairs\": %.0f, "
-        "\"pair_contacts\": %.0f, \"wall_contacts\": %.0f}, \"pose_fit_rms_m\": %.2e, \"repose_heap\": %s, "
-        "\"liggghts_heap\": %s}\n",
+        "\"pair_contacts\": %.0f, \"wall_contacts\": %.0f}, \"pose_fit_rms_m\": %.2e, \"state_digest\": \"%016llx\", "
+        "\"interleaved\": %s, \"repose_heap\": %s, \"liggghts_heap\": %s}\n",
         o.caseName.c_str(), o.threads, world.sphereCount(), world.bodyCount(), dt, steps, wall, cpu, rate, p.integrate,
         p.neighbours, p.contacts, p.gather, static_cast<long long>(p.listRebuilds), contactSum / contactSamples / n,
-        perStep(p.pairsListed), perStep(p.pairContacts), perStep(p.wallContacts), worstFit, summaryJson(mine).c_str(),
-        theirs.c_str());
+        perStep(p.pairsListed), perStep(p.pairContacts), perStep(p.wallContacts), worstFit,
+        static_cast<unsigned long long>(digest), interleaved.c_str(), summaryJson(mine).c_str(), theirs.c_str());
   } else {
     std::printf("case %s, %d thread(s): %zu spheres in %zu bodies, dt %.4e s, %ld steps\n", o.caseName.c_str(),
                 o.threads, world.sphereCount(), world.bodyCount(), dt, steps);
@@ -226,7 +273,9 @@ int run(const Options& o) {
         "contacts/sphere\n",
         p.integrate, p.neighbours, static_cast<long long>(p.listRebuilds), p.contacts, p.gather,
         contactSum / contactSamples / n);
-    std::printf("heap repose   %s\nheap liggghts %s\n", summaryJson(mine).c_str(), theirs.c_str());
+    if (o.interleave > 0) std::printf("interleaved %s\n", interleaved.c_str());
+    std::printf("heap repose   %s\nheap liggghts %s\nstate digest %016llx\n", summaryJson(mine).c_str(), theirs.c_str(),
+                static_cast<unsigned long long>(digest));
   }
   return 0;
 }

@@ -4,8 +4,11 @@
 # Repose (Release), then for each of --runs repetitions runs, in turn,
 #   case 1 (2,000 spheres r 3 mm):  LIGGGHTS lift, Repose 1 thread, Repose 2 threads
 #   case 2 (400 clumps x 10):       LIGGGHTS fill+settle+lift, Repose 1 thread, Repose 2 threads
-# from the same settled packing (LIGGGHTS fills and settles; its dump is Repose's start), and
-# prints per case the median wall time and sphere-steps/s of each code and the ratios. Then it
+# from the same settled packing (LIGGGHTS fills and settles; its dump is Repose's start), then per
+# case one Repose lift that alternates between 1 and 2 threads every 2,000 steps
+# (bench_heap_lift --interleave), which times both thread counts in the same minutes of a noisy
+# host. It prints per case the median wall time and sphere-steps/s of each code and the ratios,
+# and the interleaved 2-thread speedups. Then it
 # runs the scaling benchmark (2k, 8k, 32k spheres).
 #
 #   bench/liggghts/run_comparison.sh [--runs 3] [--build-dir build-bench] [--work-dir DIR]
@@ -88,6 +91,8 @@ for run in $(seq 1 "$runs"); do
     "$build/bench/bench_heap_lift" --case spheres --dump spheres_settled.dump --compare-dump spheres_final.dump \
       --threads "$t" --lift-s "$lift_s" --json | sed 's/^{/{"code": "repose", /' >> "$results"
   done
+  "$build/bench/bench_heap_lift" --case spheres --dump spheres_settled.dump --threads 2 --interleave 2000 \
+    --lift-s "$lift_s" --json | sed 's/^{/{"code": "repose-interleaved", /' >> "$results"
 
   liggghts -in in.clumps -var stl cylinder.stl -var template seed10.multisphere -var out clumps -var settle_s 0.8 -var lift_s "$lift_s" \
     -log "clumps_$run.log" > "clumps_$run.screen"
@@ -97,6 +102,8 @@ for run in $(seq 1 "$runs"); do
     "$build/bench/bench_heap_lift" --case clumps --dump clumps_settled.dump --template seed10.multisphere \
       --compare-dump clumps_final.dump --threads "$t" --lift-s "$lift_s" --json | sed 's/^{/{"code": "repose", /' >> "$results"
   done
+  "$build/bench/bench_heap_lift" --case clumps --dump clumps_settled.dump --template seed10.multisphere --threads 2 \
+    --interleave 2000 --lift-s "$lift_s" --json | sed 's/^{/{"code": "repose-interleaved", /' >> "$results"
 done
 echo "== load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
 
@@ -128,6 +135,10 @@ for case in ("spheres", "clumps"):
         note = "" if t == 1 else "   2 threads / 1 thread (wall): %.2f" % (rw / one)
         print("%-8s %-17s %7d %6d %8.2f %8.2f %11.3e %11.3e %10.2f %10.2f%s" % (case, "Repose %d thread%s" % (t, "s" if t > 1 else ""), n, steps, med(rp, "wall_s"),
                                                                            med(rp, "cpu_s"), rw, rc, rw / base_w, rc / base_c, note))
+    il = pick("repose-interleaved", case, 2)
+    if il:
+        print("%-8s 2 threads / 1 thread, interleaved every %d steps in one run: %s (median %.2f)" % (case, il[0]["interleaved"]["chunk_steps"],
+              ", ".join("%.2f" % r["interleaved"]["speedup"] for r in il), statistics.median(r["interleaved"]["speedup"] for r in il)))
     h = pick("repose", case, 1)[-1]
     print("         heap after the lift: Repose   %s\n                              LIGGGHTS %s" % (h["repose_heap"], h["liggghts_heap"]))
 print("\nmedians of %d run(s); raw rows in %s" % (len(pick("liggghts", "spheres", 1)), sys.argv[1]))

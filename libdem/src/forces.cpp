@@ -5,19 +5,23 @@
 // adds its column slots and takes its second half kick at once, while its data is in cache. Only
 // a body with a column pair from a lower thread's block may have to wait for that block's
 // feeders, the bodies whose rows write other blocks' columns. A thread computes its feeders'
-// contacts first and says so, and the threads never meet at a barrier: in a contiguous block of
-// a spatial order the feeders lie at its end, and a higher block would otherwise wait for the
-// lower one to finish. Each body sums its terms in the same order whatever the threads: the
-// result does not depend on their number.
+// contacts first and says so, and within a step the threads never meet at a barrier: in a
+// contiguous block of a spatial order the feeders lie at its end, and a higher block would
+// otherwise wait for the lower one to finish. Each body sums its terms in the same order whatever
+// the threads: the result does not depend on their number.
 // Within World::advance a kicked body also drifts on into the next step in the same pass: no
 // later contact of this step reads it, and the separate drift pass with its fork and join, and
-// the imbalance of its own, is saved.
+// the imbalance of its own, is saved. The steps up to the next list rebuild run in one parallel
+// region: the threads meet between two steps at a spin barrier, where the master counts the step
+// and moves the walls, instead of a fork and a join of the OpenMP runtime per step.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 
 #include <omp.h>
+#include <strings.h>
 
 #include "body_drift.h"
 #include "world_impl.h"
@@ -185,11 +189,22 @@ void World::Impl::addColumns(std::size_t b, Eigen::Vector3d& force, Eigen::Vecto
   }
 }
 
-std::int64_t World::Impl::computeForces(bool kick, bool driftNext) {
+// About 0.3 ms of spinning before a waiting thread yields its core; almost none when there are more
+// threads than cores, or when the user asked OpenMP's threads to wait passively (a machine shared
+// with other work).
+static int spinsBeforeYield(int team) {
+  static const bool passive = [] {
+    const char* policy = std::getenv("OMP_WAIT_POLICY");
+    return policy != nullptr && strcasecmp(policy, "passive") == 0;
+  }();
+  return passive || team > omp_get_num_procs() ? 64 : 1 << 14;
+}
+
+World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
   using clock = std::chrono::steady_clock;
+  auto sec = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
   const std::size_t parts = parallel() ? static_cast<std::size_t>(threads()) : 1;
   const std::vector<std::uint32_t>& blocks = bodyBlocks(parts);
-  const DriftStep next = driftStep(steps + 1);
   constexpr std::int64_t none = -1;
   // Per block: largest overlap / radius (pair, wall), contacts, the lowest body too fast or not
   // finite, a sphere out of its skin after the next drift. One cache line each: blocks of
@@ -202,10 +217,36 @@ std::int64_t World::Impl::computeForces(bool kick, bool driftNext) {
     double seconds = 0;  // the thread's time on the block, waits excluded
   };
   std::vector<Tally> tally(parts);
-  clock::time_point contactsDone;
+  // A block's feeders (bodies whose rows write columns of higher blocks) compute their contacts
+  // first and then publish it, stamped with the step: a higher block's body that needs these
+  // columns finishes at its turn if they are done, else after its own block, and waits only if
+  // they are still not done then.
+  struct alignas(64) Progress {
+    std::atomic<std::int64_t> feedersStep{-1};
+  };
+  std::vector<Progress> progress(parts);
+  if (deferredBodies.size() < parts) deferredBodies.resize(parts);
+  SpinBarrier barrier;
+  const int spins = spinsBeforeYield(static_cast<int>(parts));
+  Steps done;
+  bool stop = false;  // written by the master between the two barriers of a step
+  DriftStep next{};
+  bool driftNext = false;
+
+  auto columnsReady = [&](std::uint32_t b, std::size_t k, std::int64_t step) {
+    const std::uint32_t first = pairs.firstColumnRow[b], last = pairs.lastColumnRow[b];
+    for (std::size_t m = 0; m < k; ++m) {
+      const auto mStart = static_cast<std::uint32_t>(sphereBegin(blocks[m]));
+      const auto mEnd = static_cast<std::uint32_t>(sphereBegin(blocks[m + 1]));
+      if (first >= mEnd || last < mStart) continue;  // no row of block m writes b's columns
+      if (progress[m].feedersStep.load(std::memory_order_acquire) != step) return false;
+    }
+    return true;
+  };
   // Every contact of body b is computed by now, and no later one reads it: b takes its second
   // half kick and, within World::advance, goes on at once into the next step's drift.
-  auto finish = [&](std::size_t b, const Eigen::Vector3d& force, const Eigen::Vector3d& torque, Tally& t) {
+  auto finish = [&](std::size_t b, const Eigen::Vector3d& force, const Eigen::Vector3d& torque, Tally& t)
+      __attribute__((always_inline)) {
     bodies.f[b] = force;
     bodies.t[b] = torque;
     if (!kick) return;
@@ -214,24 +255,6 @@ std::int64_t World::Impl::computeForces(bool kick, bool driftNext) {
     if (unstable(b) && (t.unstable == none || static_cast<std::int64_t>(b) < t.unstable))
       t.unstable = static_cast<std::int64_t>(b);
     if (driftNext) t.moved = driftBody(b, next) || t.moved;
-  };
-  // A block's feeders (bodies whose rows write columns of higher blocks) compute their contacts
-  // first and then publish it: a higher block's body that needs these columns finishes at its turn
-  // if they are done, else after its own block, and waits only if they are still not done then.
-  struct alignas(64) Progress {
-    std::atomic<bool> feedersDone{false};
-  };
-  std::vector<Progress> progress(parts);
-  if (deferredBodies.size() < parts) deferredBodies.resize(parts);
-  auto columnsReady = [&](std::uint32_t b, std::size_t k) {
-    const std::uint32_t first = pairs.firstColumnRow[b], last = pairs.lastColumnRow[b];
-    for (std::size_t m = 0; m < k; ++m) {
-      const auto mStart = static_cast<std::uint32_t>(sphereBegin(blocks[m]));
-      const auto mEnd = static_cast<std::uint32_t>(sphereBegin(blocks[m + 1]));
-      if (first >= mEnd || last < mStart) continue;  // no row of block m writes b's columns
-      if (!progress[m].feedersDone.load(std::memory_order_acquire)) return false;
-    }
-    return true;
   };
   // Every term on body b in a fixed order: gravity, each sphere's walls and row pairs (the column
   // slots come when it finishes).
@@ -244,78 +267,123 @@ std::int64_t World::Impl::computeForces(bool kick, bool driftNext) {
       t.worstPair = std::max(t.worstPair, pairContacts(s, t.pairs, force, torque));
     }
   };
-  // Each thread keeps to its own block of bodies (and their spheres), as in the drift: what one
-  // thread writes, the same thread reads next, so the state does not travel between the cores'
-  // caches every step.
-  auto work = [&](std::size_t part, std::size_t stride, bool master) {
-    for (std::size_t k = part; k < parts; k += stride) {
-      const clock::time_point blockBegin = clock::now();
-      clock::duration waited{};
-      Tally t;  // accumulated locally, stored once
-      std::vector<std::uint32_t>& deferred = deferredBodies[k];
-      deferred.clear();
-      // Feeders first, finished last: their columns may come from any row of the block.
-      for (const std::uint32_t b : feeders[k]) {
-        Eigen::Vector3d force, torque;  // per body: kept in registers
-        bodyContacts(b, t, force, torque);
+  // One block of one step. Each thread keeps to its own blocks of bodies (and their spheres), as
+  // in the drift: what one thread writes, the same thread reads next, so the state does not travel
+  // between the cores' caches every step.
+  auto block = [&](std::size_t k, std::int64_t step) {
+    const clock::time_point blockBegin = clock::now();
+    clock::duration waited{};
+    Tally t;  // accumulated locally, stored once
+    std::vector<std::uint32_t>& deferred = deferredBodies[k];
+    deferred.clear();
+    // Feeders first, finished last: their columns may come from any row of the block.
+    for (const std::uint32_t b : feeders[k]) {
+      Eigen::Vector3d force, torque;  // per body: kept in registers
+      bodyContacts(b, t, force, torque);
+      bodies.f[b] = force;
+      bodies.t[b] = torque;
+      deferred.push_back(b);
+    }
+    if (parts > 1) progress[k].feedersStep.store(step, std::memory_order_release);
+    const std::uint32_t blockStart = static_cast<std::uint32_t>(sphereBegin(blocks[k]));
+    for (std::uint32_t b = blocks[k]; b < blocks[k + 1]; ++b) {
+      if (feeder[b]) continue;
+      Eigen::Vector3d force, torque;  // per body: kept in registers
+      bodyContacts(b, t, force, torque);
+      // The block's lower rows are done (feeders or earlier in this loop); a lower block's may not be.
+      if (pairs.firstColumnRow[b] < blockStart && !columnsReady(b, k, step)) {
         bodies.f[b] = force;
         bodies.t[b] = torque;
         deferred.push_back(b);
+        continue;
       }
-      if (parts > 1) progress[k].feedersDone.store(true, std::memory_order_release);
-      const std::uint32_t blockStart = static_cast<std::uint32_t>(sphereBegin(blocks[k]));
-      for (std::uint32_t b = blocks[k]; b < blocks[k + 1]; ++b) {
-        if (feeder[b]) continue;
-        Eigen::Vector3d force, torque;  // per body: kept in registers
-        bodyContacts(b, t, force, torque);
-        // The block's lower rows are done (feeders or earlier in this loop); a lower block's may not be.
-        if (pairs.firstColumnRow[b] < blockStart && !columnsReady(b, k)) {
-          bodies.f[b] = force;
-          bodies.t[b] = torque;
-          deferred.push_back(b);
-          continue;
-        }
-        addColumns(b, force, torque);
-        finish(b, force, torque, t);
-      }
-      for (const std::uint32_t b : deferred) {
-        if (!columnsReady(b, k)) {
-          const clock::time_point waitBegin = clock::now();
-          while (!columnsReady(b, k)) cpuRelax();
-          waited += clock::now() - waitBegin;
-        }
-        Eigen::Vector3d force = bodies.f[b], torque = bodies.t[b];
-        addColumns(b, force, torque);
-        finish(b, force, torque, t);
-      }
-      if (parts > 1) t.seconds = std::chrono::duration<double>(clock::now() - blockBegin - waited).count();
-      tally[k] = t;
+      addColumns(b, force, torque);
+      finish(b, force, torque, t);
     }
-    if (master) contactsDone = clock::now();
+    for (const std::uint32_t b : deferred) {
+      if (!columnsReady(b, k, step)) {
+        const clock::time_point waitBegin = clock::now();
+        spinUntil([&] { return columnsReady(b, k, step); }, spins);
+        waited += clock::now() - waitBegin;
+      }
+      Eigen::Vector3d force = bodies.f[b], torque = bodies.t[b];
+      addColumns(b, force, torque);
+      finish(b, force, torque, t);
+    }
+    if (parts > 1) t.seconds = std::chrono::duration<double>(clock::now() - blockBegin - waited).count();
+    tally[k] = t;
   };
+  // The master's part between the steps: the blocks' tallies in block order (the first unstable
+  // body is then the lowest), the step counted and the walls moved on; it says whether the batch
+  // ends here: at its last step, before a list rebuild, or at an unstable body.
+  auto closeStep = [&](std::int64_t s) {
+    worstPairOverlap = worstWallOverlap = 0;
+    nextStale = false;
+    std::int64_t unstableBody = none;
+    if (blockSeconds.size() == parts)
+      for (std::size_t k = 0; k < parts; ++k) blockSeconds[k] += tally[k].seconds;
+    for (const Tally& t : tally) {
+      worstPairOverlap = std::max(worstPairOverlap, t.worstPair);
+      worstWallOverlap = std::max(worstWallOverlap, t.worstWall);
+      profile.pairContacts += t.pairs;
+      profile.wallContacts += t.walls;
+      if (unstableBody == none) unstableBody = t.unstable;
+      nextStale = nextStale || t.moved;
+    }
+    profile.pairsListed += static_cast<std::int64_t>(pairs.size());
+    done.steps = s + 1;
+    done.unstableBody = unstableBody;
+    if (!kick) return true;
+    time += dt;
+    ++steps;
+    ++profile.steps;
+    if (unstableBody != none || s + 1 == maxSteps) return true;
+    moveWalls();  // the rest of the next step's drift
+    done.stale = nextStale || !listValid;
+    return done.stale;
+  };
+  auto prepareStep = [&](std::int64_t s) {
+    driftNext = kick && s + 1 < maxSteps;
+    next = driftStep(steps + 1);
+  };
+  auto run = [&](std::size_t part, std::size_t stride, bool master) {
+    for (std::int64_t s = 0; s < maxSteps; ++s) {
+      const clock::time_point stepBegin = clock::now();
+      for (std::size_t k = part; k < parts; k += stride) block(k, s);
+      if (stride == 1) {
+        const clock::time_point contactsDone = clock::now();
+        const bool last = closeStep(s);
+        profile.contacts += sec(stepBegin, contactsDone);
+        profile.gather += sec(contactsDone, clock::now());
+        if (last) return;
+        prepareStep(s + 1);
+        continue;
+      }
+      // Every block of the step is done; the master closes it while the others wait, then all
+      // go on or all stop.
+      const clock::time_point contactsDone = clock::now();
+      barrier.wait(static_cast<int>(stride), spins);
+      if (master) {
+        stop = closeStep(s);
+        if (!stop) prepareStep(s + 1);
+      }
+      barrier.wait(static_cast<int>(stride), spins);
+      if (master) {
+        profile.contacts += sec(stepBegin, contactsDone);
+        profile.gather += sec(contactsDone, clock::now());
+      }
+      if (stop) return;
+    }
+  };
+  prepareStep(0);
   if (parts == 1) {
-    work(0, 1, true);
+    run(0, 1, true);
   } else {
 #pragma omp parallel num_threads(static_cast <int>(parts))
-    work(static_cast<std::size_t>(omp_get_thread_num()), static_cast<std::size_t>(omp_get_num_threads()),
-         omp_get_thread_num() == 0);
+    run(static_cast<std::size_t>(omp_get_thread_num()), static_cast<std::size_t>(omp_get_num_threads()),
+        omp_get_thread_num() == 0);
   }
-  std::int64_t unstableBody = none;
-  worstPairOverlap = worstWallOverlap = 0;
-  nextStale = false;
-  if (blockSeconds.size() == parts)
-    for (std::size_t k = 0; k < parts; ++k) blockSeconds[k] += tally[k].seconds;
-  for (const Tally& t : tally) {  // blocks in body order: the first unstable one is the lowest
-    worstPairOverlap = std::max(worstPairOverlap, t.worstPair);
-    worstWallOverlap = std::max(worstWallOverlap, t.worstWall);
-    profile.pairContacts += t.pairs;
-    profile.wallContacts += t.walls;
-    if (unstableBody == none) unstableBody = t.unstable;
-    nextStale = nextStale || t.moved;
-  }
-  profile.pairsListed += static_cast<std::int64_t>(pairs.size());
-  lastContactsDone = contactsDone;
-  return unstableBody;
+  return done;
 }
 
 const std::vector<std::uint32_t>& World::Impl::bodyBlocks(std::size_t parts) {

@@ -228,24 +228,14 @@ void World::advance(std::int64_t steps) {
   const auto t0 = clock::now();
   bool stale = w.driftAndPlace();  // the first step's drift; the others' run in the contact pass
   w.profile.integrate += sec(t0, clock::now());
-  for (std::int64_t k = 0; k < steps; ++k) {
-    const bool last = k + 1 == steps;
+  for (std::int64_t done = 0; done < steps;) {
     const auto t1 = clock::now();
     if (stale) w.buildList();
-    const auto t2 = clock::now();
-    const std::int64_t unstable = w.computeForces(true, !last);
-    w.time += w.dt;
-    ++w.steps;
-    w.guard(unstable);
-    if (!last) {
-      w.moveWalls();  // the rest of the next step's drift
-      stale = w.nextStale || !w.listValid;
-    }
-    const auto t3 = clock::now();
-    w.profile.neighbours += sec(t1, t2);
-    w.profile.contacts += sec(t2, w.lastContactsDone);
-    w.profile.gather += sec(w.lastContactsDone, t3);
-    ++w.profile.steps;
+    w.profile.neighbours += sec(t1, clock::now());
+    const Impl::Steps run = w.contactSteps(steps - done);
+    done += run.steps;
+    w.guard(run.unstableBody);
+    stale = run.stale;
   }
 }
 
@@ -499,7 +489,7 @@ void World::Impl::ensureReady() {
   if (!listValid) buildList();
   if (!forcesValid) {
     for (std::size_t b = 0; b < bodies.size(); ++b) updateSpinRate(b);
-    computeForces(false);
+    contactSteps(1, false);
     forcesValid = true;
   }
 }

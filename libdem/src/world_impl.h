@@ -1,7 +1,9 @@
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <thread>
 #include <vector>
 
 #include <Eigen/Core>
@@ -96,6 +98,36 @@ inline void cpuRelax() {
 #endif
 }
 
+/// Spins until ready() holds, with `pause`; after `spins` tries it yields the core at each further
+/// one, since the thread it waits for may need that core (more threads than cores).
+template <class Ready>
+void spinUntil(Ready&& ready, int spins) {
+  for (int k = 0; !ready(); ++k) {
+    if (k < spins) {
+      cpuRelax();
+    } else {
+      std::this_thread::yield();
+    }
+  }
+}
+
+/// The threads of a parallel region meet here between two steps: a counter and a generation, each
+/// in its own cache line, for a wait of about one cache-line round trip between the cores instead
+/// of the runtime's fork and join (several microseconds on the VM of docs/PERFORMANCE.md).
+struct SpinBarrier {
+  alignas(64) std::atomic<int> arrived{0};
+  alignas(64) std::atomic<unsigned> generation{0};
+  void wait(int team, int spins) {
+    const unsigned gen = generation.load(std::memory_order_acquire);
+    if (arrived.fetch_add(1, std::memory_order_acq_rel) + 1 == team) {
+      arrived.store(0, std::memory_order_relaxed);
+      generation.store(gen + 1, std::memory_order_release);
+      return;
+    }
+    spinUntil([&] { return generation.load(std::memory_order_acquire) != gen; }, spins);
+  }
+};
+
 struct World::Impl {
   WorldDef def;
   contact::Model model;
@@ -131,8 +163,6 @@ struct World::Impl {
   double worstPairOverlap = 0, worstWallOverlap = 0;  ///< max overlap / radius in the last force pass
   Profile profile;
 
-  std::chrono::steady_clock::time_point lastContactsDone;  ///< end of the contact pass (profile)
-
   int threads() const;
   /// Loops run on several threads: more than one requested and enough spheres to pay for it.
   bool parallel() const { return threads() > 1 && spheres.size() >= def.parallelThreshold; }
@@ -158,10 +188,20 @@ struct World::Impl {
   bool reorderBodies(const Eigen::Vector3d& lo, double cell);
   std::size_t slotOfBody(std::size_t body) const;      // throws std::out_of_range
   std::size_t slotOfSphere(std::size_t sphere) const;  // throws std::out_of_range
-  /// Contact forces summed per body, then (kick) the second half kick and (driftNext) the next
-  /// step's drift of each body as soon as it is kicked. Returns the lowest body that went
-  /// non-finite or too fast in the kick, −1 if none; with driftNext, sets nextStale.
-  std::int64_t computeForces(bool kick, bool driftNext = false);
+  /// What a run of contact passes did: the steps taken, the lowest body that went non-finite or
+  /// too fast in the last one's kick (−1 if none), and whether the list must be rebuilt before the
+  /// next step.
+  struct Steps {
+    std::int64_t steps = 0;
+    std::int64_t unstableBody = -1;
+    bool stale = false;
+  };
+  /// Up to maxSteps steps, each one contact pass: forces summed per body, the second half kick,
+  /// and, for every step but the last, the next step's drift of each body as soon as it is kicked
+  /// and the walls moved on. All in one parallel region, the threads meeting between the steps;
+  /// it ends early after a step that leaves the list stale or a body unstable. Without kick, one
+  /// pass that computes the forces of the current state only.
+  Steps contactSteps(std::int64_t maxSteps, bool kick = true);
   bool nextStale = false;  ///< the drift within the last contact pass left a sphere outside its skin
   // Contacts of one sphere with the walls / with the partners of its list row: each adds what
   // acts on the sphere's body to force and torque, counts the contacts it computed into
