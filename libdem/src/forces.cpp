@@ -243,6 +243,13 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
     }
     return true;
   };
+  // Out of line and cold: the contact pass rarely waits, and the spin loop with its yield call
+  // would otherwise crowd the registers of the loop around it.
+  auto waitForColumns = [&](std::uint32_t b, std::size_t k, std::int64_t step) __attribute__((noinline, cold)) {
+    const clock::time_point waitBegin = clock::now();
+    spinUntil([&] { return columnsReady(b, k, step); }, spins);
+    return clock::now() - waitBegin;
+  };
   // Every contact of body b is computed by now, and no later one reads it: b takes its second
   // half kick and, within World::advance, goes on at once into the next step's drift.
   auto finish = [&](std::size_t b, const Eigen::Vector3d& force, const Eigen::Vector3d& torque, Tally& t)
@@ -301,11 +308,7 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
       finish(b, force, torque, t);
     }
     for (const std::uint32_t b : deferred) {
-      if (!columnsReady(b, k, step)) {
-        const clock::time_point waitBegin = clock::now();
-        spinUntil([&] { return columnsReady(b, k, step); }, spins);
-        waited += clock::now() - waitBegin;
-      }
+      if (!columnsReady(b, k, step)) waited += waitForColumns(b, k, step);
       Eigen::Vector3d force = bodies.f[b], torque = bodies.t[b];
       addColumns(b, force, torque);
       finish(b, force, torque, t);
