@@ -51,6 +51,19 @@ std::uint64_t runMovingBed(int threads, std::int64_t chunk) {
   return world.stateHash();
 }
 
+// The moving bed again, its thread count switched between 1, 2 and 3 every `chunk` steps: each
+// call of advance() runs in a region of its own and re-cuts the blocks for its threads.
+std::uint64_t runSwitchingThreads(std::int64_t chunk) {
+  dem::World world = dem::makeBoxBed(gasBed(1, 5));
+  world.setWallVelocity(0, {0.02, 0.03, 0.05});
+  constexpr std::int64_t total = 3000;
+  for (std::int64_t done = 0, k = 0; done < total; done += chunk, ++k) {
+    world.setThreads(static_cast<int>(1 + k % 3));
+    world.advance(std::min(chunk, total - done));
+  }
+  return world.stateHash();
+}
+
 }  // namespace
 
 TEST_CASE("dem determinism: advance(n) gives the bits of n calls of step()") {
@@ -59,6 +72,10 @@ TEST_CASE("dem determinism: advance(n) gives the bits of n calls of step()") {
   CHECK(runMovingBed(1, 7) == stepped);
   CHECK(runMovingBed(2, 3000) == stepped);
   CHECK(runMovingBed(3, 100) == stepped);
+}
+
+TEST_CASE("dem determinism: switching the thread count between calls of advance keeps the bits") {
+  CHECK(runSwitchingThreads(250) == runMovingBed(1, 0));
 }
 
 TEST_CASE("dem determinism: 1 and 2 threads give the same state hash (spheres, type A)") {

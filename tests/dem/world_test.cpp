@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <doctest/doctest.h>
 
@@ -92,6 +93,38 @@ TEST_CASE("dem world: a body faster than maxSpeed stops the run, named by its pu
     CHECK(message.find("body 0 moves at 2") != std::string::npos);
     CHECK(w.stepCount() == 1);
   }
+}
+
+TEST_CASE("dem world: a body that goes too fast within a run of steps stops every thread at that step") {
+  // Gravity along x takes body 1 past maxSpeed at the 5th step of advance(50), long before any
+  // sphere leaves its skin: the steps run in one parallel region on 2 and 3 threads, and every
+  // thread must stop there, as on 1.
+  auto run = [](int threads) {
+    dem::WorldDef def;
+    def.maxSpeed = 0.01;
+    def.gravity = {1, 0, 0};
+    def.timeStep = 1e-4;
+    def.threads = threads;
+    def.parallelThreshold = 0;
+    dem::World w(def);
+    const auto m = w.addMaterial({});
+    const auto t = w.addClumpType({{Eigen::Vector3d::Zero()}, {1e-3}}, m);
+    for (int k = 0; k < 6; ++k) w.addClump(t, dem::Pose{Eigen::Vector3d(0.01 * k, 0.1 * (k % 2), 0)});
+    w.setBodyVelocity(1, {0.00955, 0, 0}, Eigen::Vector3d::Zero());
+    std::string message;
+    try {
+      w.advance(50);
+    } catch (const std::runtime_error& e) {
+      message = e.what();
+    }
+    CHECK(w.profile().listRebuilds == 1);  // the first list only: the 5 steps were one run
+    return std::make_pair(message, w.stepCount());
+  };
+  const auto one = run(1);
+  CHECK(one.first.find("body 1 moves at") != std::string::npos);
+  CHECK(one.second == 5);  // 0.00955 m/s + 1 m/s^2 * 0.1 ms per step passes 0.01 m/s at the 5th step
+  CHECK(run(2) == one);
+  CHECK(run(3) == one);
 }
 
 TEST_CASE("dem world: a clump keeps its template geometry and reports its pose back") {
