@@ -189,15 +189,15 @@ void World::Impl::addColumns(std::size_t b, Eigen::Vector3d& force, Eigen::Vecto
   }
 }
 
-// About 0.3 ms of spinning before a waiting thread yields its core; almost none when there are more
-// threads than cores, or when the user asked OpenMP's threads to wait passively (a machine shared
-// with other work).
-static int spinsBeforeYield(int team) {
-  static const bool passive = [] {
-    const char* policy = std::getenv("OMP_WAIT_POLICY");
-    return policy != nullptr && strcasecmp(policy, "passive") == 0;
+// OMP_WAIT_POLICY, as the OpenMP runtime reads it, applied to the threads' own waits.
+static WaitPolicy waitPolicy() {
+  static const WaitPolicy policy = [] {
+    const char* value = std::getenv("OMP_WAIT_POLICY");
+    if (value != nullptr && strcasecmp(value, "active") == 0) return WaitPolicy::active;
+    if (value != nullptr && strcasecmp(value, "passive") == 0) return WaitPolicy::passive;
+    return WaitPolicy::yielding;
   }();
-  return passive || team > omp_get_num_procs() ? 64 : 1 << 14;
+  return policy;
 }
 
 World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
@@ -227,7 +227,7 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
   std::vector<Progress> progress(parts);
   if (deferredBodies.size() < parts) deferredBodies.resize(parts);
   SpinBarrier barrier;
-  const int spins = spinsBeforeYield(static_cast<int>(parts));
+  const WaitPolicy policy = waitPolicy();
   Steps done;
   bool stop = false;  // written by the master between the two barriers of a step
   DriftStep next{};
@@ -247,7 +247,7 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
   // would otherwise crowd the registers of the loop around it.
   auto waitForColumns = [&](std::uint32_t b, std::size_t k, std::int64_t step) __attribute__((noinline, cold)) {
     const clock::time_point waitBegin = clock::now();
-    spinUntil([&] { return columnsReady(b, k, step); }, spins);
+    spinUntil([&] { return columnsReady(b, k, step); }, policy);
     return clock::now() - waitBegin;
   };
   // Every contact of body b is computed by now, and no later one reads it: b takes its second
@@ -365,12 +365,12 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
       // Every block of the step is done; the master closes it while the others wait, then all
       // go on or all stop.
       const clock::time_point contactsDone = clock::now();
-      barrier.wait(static_cast<int>(stride), spins);
+      barrier.wait(static_cast<int>(stride), policy);
       if (master) {
         stop = closeStep(s);
         if (!stop) prepareStep(s + 1);
       }
-      barrier.wait(static_cast<int>(stride), spins);
+      barrier.wait(static_cast<int>(stride), policy);
       if (master) {
         profile.contacts += sec(stepBegin, contactsDone);
         profile.gather += sec(contactsDone, clock::now());

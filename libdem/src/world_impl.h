@@ -98,12 +98,19 @@ inline void cpuRelax() {
 #endif
 }
 
-/// Spins until ready() holds, with `pause`; after `spins` tries it yields the core at each further
-/// one, since the thread it waits for may need that core (more threads than cores).
+/// How a thread waits for another: spinning only (OMP_WAIT_POLICY=active), a short spin and then
+/// yielding its core at each further try (the default), or asleep until woken
+/// (OMP_WAIT_POLICY=passive). On the 2-core VM of docs/PERFORMANCE.md the default loses nothing
+/// against spinning alone and keeps two 2-thread runs side by side from starving each other.
+enum class WaitPolicy { active, yielding, passive };
+
+/// Spins until ready() holds, with `pause`; unless `policy` is active, after a few tries (about
+/// 1 µs) it yields the core at each further one, since the thread it waits for may need that core.
 template <class Ready>
-void spinUntil(Ready&& ready, int spins) {
+void spinUntil(Ready&& ready, WaitPolicy policy) {
+  constexpr int spins = 64;
   for (int k = 0; !ready(); ++k) {
-    if (k < spins) {
+    if (policy == WaitPolicy::active || k < spins) {
       cpuRelax();
     } else {
       std::this_thread::yield();
@@ -117,14 +124,19 @@ void spinUntil(Ready&& ready, int spins) {
 struct SpinBarrier {
   alignas(64) std::atomic<int> arrived{0};
   alignas(64) std::atomic<unsigned> generation{0};
-  void wait(int team, int spins) {
+  void wait(int team, WaitPolicy policy) {
     const unsigned gen = generation.load(std::memory_order_acquire);
     if (arrived.fetch_add(1, std::memory_order_acq_rel) + 1 == team) {
       arrived.store(0, std::memory_order_relaxed);
       generation.store(gen + 1, std::memory_order_release);
+      if (policy == WaitPolicy::passive) generation.notify_all();
       return;
     }
-    spinUntil([&] { return generation.load(std::memory_order_acquire) != gen; }, spins);
+    if (policy == WaitPolicy::passive) {
+      while (generation.load(std::memory_order_acquire) == gen) generation.wait(gen, std::memory_order_acquire);
+      return;
+    }
+    spinUntil([&] { return generation.load(std::memory_order_acquire) != gen; }, policy);
   }
 };
 
