@@ -321,7 +321,7 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
   // ends here: at its last step, before a list rebuild, or at an unstable body.
   auto closeStep = [&](std::int64_t s) {
     worstPairOverlap = worstWallOverlap = 0;
-    nextStale = false;
+    bool moved = false;  // a sphere left its skin in the drift into the next step
     std::int64_t unstableBody = none;
     if (blockSeconds.size() == parts)
       for (std::size_t k = 0; k < parts; ++k) blockSeconds[k] += tally[k].seconds;
@@ -331,7 +331,7 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
       profile.pairContacts += t.pairs;
       profile.wallContacts += t.walls;
       if (unstableBody == none) unstableBody = t.unstable;
-      nextStale = nextStale || t.moved;
+      moved = moved || t.moved;
     }
     profile.pairsListed += static_cast<std::int64_t>(pairs.size());
     done.steps = s + 1;
@@ -342,7 +342,7 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
     ++profile.steps;
     if (unstableBody != none || s + 1 == maxSteps) return true;
     moveWalls();  // the rest of the next step's drift
-    done.stale = nextStale || !listValid;
+    done.stale = moved || !listValid;
     return done.stale;
   };
   auto prepareStep = [&](std::int64_t s) {

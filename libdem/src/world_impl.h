@@ -214,7 +214,6 @@ struct World::Impl {
   /// it ends early after a step that leaves the list stale or a body unstable. Without kick, one
   /// pass that computes the forces of the current state only.
   Steps contactSteps(std::int64_t maxSteps, bool kick = true);
-  bool nextStale = false;  ///< the drift within the last contact pass left a sphere outside its skin
   // Contacts of one sphere with the walls / with the partners of its list row: each adds what
   // acts on the sphere's body to force and torque, counts the contacts it computed into
   // `touching` and returns the largest overlap / radius it saw. Inlined into the contact pass.
