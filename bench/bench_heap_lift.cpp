@@ -23,7 +23,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <iostream>
 #include <map>
 #include <stdexcept>
@@ -217,18 +216,9 @@ int run(const Options& o) {
   std::vector<Eigen::Vector3d> x(world.sphereCount());
   for (std::size_t s = 0; s < x.size(); ++s) x[s] = world.spherePosition(s);
   const HeapSummary mine = summarise(x);
-  // FNV-1a over the bits of every sphere centre and body velocity: two runs with the same digest
-  // computed the same state to the last bit (a change meant to keep the results can show it here).
-  std::uint64_t digest = 1469598103934665603ULL;
-  auto mix = [&digest](const Eigen::Vector3d& v) {
-    for (int a = 0; a < 3; ++a) {
-      std::uint64_t bits = 0;
-      std::memcpy(&bits, &v[a], sizeof bits);
-      for (int k = 0; k < 8; ++k) digest = (digest ^ ((bits >> (8 * k)) & 0xff)) * 1099511628211ULL;
-    }
-  };
-  for (const Eigen::Vector3d& xs : x) mix(xs);
-  for (std::size_t b = 0; b < world.bodyCount(); ++b) mix(world.bodyVelocity(b));
+  // Two runs with the same digest computed the same state to the last bit (a change meant to keep
+  // the results can show it here).
+  const std::uint64_t digest = world.stateHash();
   std::string theirs = "null";
   if (!o.compareDump.empty()) {
     std::vector<Eigen::Vector3d> y;
