@@ -11,7 +11,11 @@
 // --parallel-threshold (WorldDef::parallelThreshold: loops over fewer items run on one thread),
 // --interleave N (with --threads T > 1: the lift alternates between 1 and T threads every N steps
 // and times each count apart, so that both see the same mix of heap states and the same minutes
-// of a noisy host; the results do not depend on the thread count, so the heap is the same).
+// of a noisy host; the results do not depend on the thread count, so the heap is the same),
+// --ceiling (with --interleave: after each chunk on T threads, bench/host_ceiling.h's fp kernel,
+// which shares no data, runs about 0.05 s on 1 thread and then on T: the host's ceiling for any
+// T-thread speedup in the same minutes, printed next to the lift's; its time is left out of the
+// lift's wall and CPU seconds).
 // Plain argument parsing: this is a benchmark driver, not a repose subcommand.
 
 #include <omp.h>
@@ -23,6 +27,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <stdexcept>
@@ -30,6 +35,7 @@
 #include <vector>
 
 #include "heap_lift_input.h"
+#include "host_ceiling.h"
 #include "repose/dem/timestep.h"
 #include "repose/dem/world.h"
 
@@ -46,6 +52,7 @@ struct Options {
   int threads = 1;
   long parallelThreshold = -1;  // -1: libdem's default
   long interleave = 0;          // steps per chunk of alternating thread counts; 0: off
+  bool ceiling = false;         // time the host's ceiling between the chunks
   double liftSeconds = 0.5, presettleSeconds = 0.01;
   bool json = false;
 };
@@ -70,6 +77,8 @@ Options parse(int argc, char** argv) {
       o.parallelThreshold = std::stol(value());
     else if (a == "--interleave")
       o.interleave = std::stol(value());
+    else if (a == "--ceiling")
+      o.ceiling = true;
     else if (a == "--lift-s")
       o.liftSeconds = std::stod(value());
     else if (a == "--presettle-s")
@@ -84,6 +93,7 @@ Options parse(int argc, char** argv) {
   if (o.threads < 1) throw std::invalid_argument("--threads must be >= 1");
   if (o.interleave < 0 || (o.interleave > 0 && o.threads < 2))
     throw std::invalid_argument("--interleave needs a step count >= 1 and --threads >= 2");
+  if (o.ceiling && o.interleave == 0) throw std::invalid_argument("--ceiling needs --interleave");
   return o;
 }
 
@@ -190,6 +200,11 @@ int run(const Options& o) {
   // Same step count as the deck: floor(lift / dt + 0.5).
   const auto steps = static_cast<long>(std::floor(o.liftSeconds / dt + 0.5));
   world.setWallVelocity(cylinder, {0, 0, liftSpeed});
+  // The host ceiling's kernel, calibrated before the timed part: seconds on 1 and on T threads,
+  // and the wall and CPU seconds it took, which the lift's are net of.
+  double sink = 0, ceilingOne = 0, ceilingT = 0, ceilingWall = 0, ceilingCpu = 0;
+  const std::function<double(std::int64_t, int)> ceilingKernel = [](std::int64_t u, int) { return bench::fpKernel(u); };
+  const std::int64_t ceilingUnits = o.ceiling ? bench::unitsFor(ceilingKernel, 0.05, sink) : 0;
   const double cpu0 = cpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   double contactSamples = 0, contactSum = 0;  // mean sphere-sphere contacts, sampled every 100 steps
@@ -209,9 +224,15 @@ int run(const Options& o) {
     s = end;
     chunkWall[which] += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
     chunkSteps[which] += end - begin;
+    if (o.ceiling && which == 1) {
+      const double k0 = bench::now(), kc0 = cpuSeconds();
+      ceilingOne += bench::timedParallel(ceilingKernel, ceilingUnits, 1, sink);
+      ceilingT += bench::timedParallel(ceilingKernel, ceilingUnits, o.threads, sink);
+      ceilingWall += bench::now() - k0, ceilingCpu += cpuSeconds() - kc0;
+    }
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double cpu = cpuSeconds() - cpu0;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - ceilingWall;
+  const double cpu = cpuSeconds() - cpu0 - ceilingCpu;
 
   std::vector<Eigen::Vector3d> x(world.sphereCount());
   for (std::size_t s = 0; s < x.size(); ++s) x[s] = world.spherePosition(s);
@@ -232,12 +253,18 @@ int run(const Options& o) {
   if (o.interleave > 0) {
     const double rate1 = n * static_cast<double>(chunkSteps[0]) / chunkWall[0];
     const double rateT = n * static_cast<double>(chunkSteps[1]) / chunkWall[1];
-    char buffer[400];
+    // The ceiling: T threads did T times the 1-thread work.
+    const double ceiling = o.ceiling ? o.threads * ceilingOne / ceilingT : 0;
+    char ceilingJson[120] = "null";
+    if (o.ceiling)
+      std::snprintf(ceilingJson, sizeof ceilingJson, "{\"fp_speedup\": %.3f, \"lift_of_ceiling\": %.3f}", ceiling,
+                    rateT / rate1 / ceiling);
+    char buffer[600];
     std::snprintf(buffer, sizeof buffer,
                   "{\"chunk_steps\": %ld, \"threads\": [1, %d], \"steps\": [%ld, %ld], \"wall_s\": [%.3f, %.3f], "
-                  "\"sphere_steps_per_s\": [%.4e, %.4e], \"speedup\": %.3f}",
+                  "\"sphere_steps_per_s\": [%.4e, %.4e], \"speedup\": %.3f, \"host_ceiling\": %s}",
                   o.interleave, o.threads, chunkSteps[0], chunkSteps[1], chunkWall[0], chunkWall[1], rate1, rateT,
-                  rateT / rate1);
+                  rateT / rate1, ceilingJson);
     interleaved = buffer;
   }
   auto perStep = [&p](std::int64_t total) { return static_cast<double>(total) / static_cast<double>(p.steps); };
@@ -267,6 +294,8 @@ int run(const Options& o) {
     std::printf("heap repose   %s\nheap liggghts %s\nstate digest %016llx\n", summaryJson(mine).c_str(), theirs.c_str(),
                 static_cast<unsigned long long>(digest));
   }
+  // The ceiling kernel's results only keep it from being optimised away.
+  if (sink == 42.0) std::fprintf(stderr, "\n");
   return 0;
 }
 

@@ -8,7 +8,8 @@
 # case one Repose lift that alternates between 1 and 2 threads every 2,000 steps
 # (bench_heap_lift --interleave), which times both thread counts in the same minutes of a noisy
 # host. It prints per case the median wall time and sphere-steps/s of each code and the ratios,
-# and the interleaved 2-thread speedups. Then it
+# and the interleaved 2-thread speedups, and after each round what the host gives two threads of
+# code that shares nothing (bench_host_ceiling: the ceiling of any 2-thread speedup). Then it
 # runs the scaling benchmark (2k, 8k, 32k spheres).
 #
 #   bench/liggghts/run_comparison.sh [--runs 3] [--build-dir build-bench] [--work-dir DIR]
@@ -59,7 +60,7 @@ echo "== $(liggghts -log none -h 2>/dev/null | head -1)"
 echo "== load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" --target bench_heap_lift bench_dem_scaling -j2
+cmake --build "$build" --target bench_heap_lift bench_dem_scaling bench_host_ceiling -j2
 
 cd "$work"
 cp "$here"/material.in "$here"/in.spheres_fill "$here"/in.spheres_lift "$here"/in.clumps "$here"/seed10.multisphere .
@@ -103,7 +104,10 @@ for run in $(seq 1 "$runs"); do
       --compare-dump clumps_final.dump --threads "$t" --lift-s "$lift_s" --json | sed 's/^{/{"code": "repose", /' >> "$results"
   done
   "$build/bench/bench_heap_lift" --case clumps --dump clumps_settled.dump --template seed10.multisphere --threads 2 \
-    --interleave 2000 --lift-s "$lift_s" --json | sed 's/^{/{"code": "repose-interleaved", /' >> "$results"
+    --interleave 2000 --ceiling --lift-s "$lift_s" --json | sed 's/^{/{"code": "repose-interleaved", /' >> "$results"
+  # What the host gives two threads of any code in these minutes (no shared data at all).
+  "$build/bench/bench_host_ceiling" --rounds 15 --slice-ms 150 --json |
+    sed 's/^{/{"code": "host-ceiling", "case": "host", "threads": 2, /' >> "$results"
 done
 echo "== load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
 
@@ -139,8 +143,16 @@ for case in ("spheres", "clumps"):
     if il:
         print("%-8s 2 threads / 1 thread, interleaved every %d steps in one run: %s (median %.2f)" % (case, il[0]["interleaved"]["chunk_steps"],
               ", ".join("%.2f" % r["interleaved"]["speedup"] for r in il), statistics.median(r["interleaved"]["speedup"] for r in il)))
+        ceil = [r["interleaved"]["host_ceiling"] for r in il if r["interleaved"].get("host_ceiling")]
+        if ceil:
+            print("%-8s host ceiling between those chunks (fp kernel, no shared data): %s" % (case, ", ".join("%.2f" % c["fp_speedup"] for c in ceil)))
     h = pick("repose", case, 1)[-1]
     print("         heap after the lift: Repose   %s\n                              LIGGGHTS %s" % (h["repose_heap"], h["liggghts_heap"]))
+hc = pick("host-ceiling", "host", 2)
+if hc:
+    print("host ceiling, 2 T1 / T2 of kernels with no shared data, after each round's clump runs (bench_host_ceiling, medians):")
+    for k in ("alu", "fp", "memory"):
+        print("         %-7s %s" % (k, ", ".join("%.2f" % r["speedup_2_threads"][k]["median"] for r in hc)))
 print("\nmedians of %d run(s); raw rows in %s" % (len(pick("liggghts", "spheres", 1)), sys.argv[1]))
 EOF
 

@@ -48,6 +48,7 @@ double World::Impl::pairContacts(std::size_t i, std::int64_t& touching, Eigen::V
         pairs.touching[p] = 0;
         pairs.colTouching[pairs.pairCol[p]] = 0;
         pairs.history[p] = {};
+        if (m.rolling == contact::Rolling::typeC) pairs.rollingSpring[p].setZero();
       }
       continue;
     }
@@ -91,7 +92,8 @@ double World::Impl::pairContacts(std::size_t i, std::int64_t& touching, Eigen::V
           1 / (1 / (bodies.minInertia[bi] + bodies.mass[bi] * li) + 1 / (bodies.minInertia[bj] + bodies.mass[bj] * lj));
     }
     const contact::Result r =
-        contact::contactForce(m, materials.pair(mi, spheres.material[j]), c, pairs.history[p], step);
+        contact::contactForce(m, materials.pair(mi, spheres.material[j]), c, pairs.history[p],
+                              m.rolling == contact::Rolling::typeC ? &pairs.rollingSpring[p] : nullptr, step);
     const std::uint32_t k = pairs.pairCol[p];
     if (!pairs.touching[p]) {
       pairs.touching[p] = 1;
@@ -147,6 +149,7 @@ double World::Impl::wallContacts(std::size_t s, std::int64_t& touching, Eigen::V
       if (wallTouching[slot]) {
         wallTouching[slot] = 0;
         wallHistory[slot] = {};
+        if (model.rolling == contact::Rolling::typeC) wallRollingSpring[slot].setZero();
       }
       continue;
     }
@@ -171,7 +174,8 @@ double World::Impl::wallContacts(std::size_t s, std::int64_t& touching, Eigen::V
       c.rollingInertia = bodies.minInertia[b] + bodies.mass[b] * arm.squaredNorm();
     }
     const contact::Result r =
-        contact::contactForce(model, materials.pair(spheres.material[s], wall.material), c, wallHistory[slot], dt);
+        contact::contactForce(model, materials.pair(spheres.material[s], wall.material), c, wallHistory[slot],
+                              model.rolling == contact::Rolling::typeC ? &wallRollingSpring[slot] : nullptr, dt);
     wallTouching[slot] = 1;
     ++touching;
     force += r.force;

@@ -109,11 +109,13 @@ void World::Impl::buildList() {
       const std::size_t total = pairs.rowStart[n];
       pairs.j.resize(total);
       pairs.history.resize(total);
+      pairs.rollingSpring.resize(rollingSprings() ? total : 0);
       pairs.rStar.resize(total);
       pairs.mStar.resize(total);
       pairs.touching.resize(total);
     }
     if (hi > lo) std::copy(buffer.begin(), buffer.end(), pairs.j.begin() + pairs.rowStart[lo]);
+    const bool rolling = rollingSprings();
     for (std::size_t i = lo; i < hi; ++i) {
       // Carry the history of pairs that were in the old list (both rows sorted: a merge).
       std::uint32_t o = 0, oEnd = 0;
@@ -130,9 +132,11 @@ void World::Impl::buildList() {
         while (o < oEnd && oldPairs.j[o] < j) ++o;
         if (o < oEnd && oldPairs.j[o] == j && oldPairs.touching[o]) {
           pairs.history[p] = oldPairs.history[o];
+          if (rolling) pairs.rollingSpring[p] = oldPairs.rollingSpring[o];
           pairs.touching[p] = 1;
         } else {
           pairs.history[p] = {};
+          if (rolling) pairs.rollingSpring[p].setZero();
           pairs.touching[p] = 0;
         }
       }

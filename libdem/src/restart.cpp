@@ -15,8 +15,11 @@ namespace dem {
 
 namespace {
 
-// The last character is the format's version: a change to the saved state bumps it.
-constexpr char kMagic[16] = "REPOSE-DEM-RST3";
+// The last character is the format's version: a change to the saved state bumps it. RST4 stores
+// the type C rolling springs apart from the tangential ones (none for the other models); RST3,
+// still read, stored both in one 48-byte history per pair and wall slot.
+constexpr char kMagic[16] = "REPOSE-DEM-RST4";
+constexpr char kPreviousVersion = '3';
 constexpr std::size_t kMagicStem = 14;  // "REPOSE-DEM-RST"
 
 // Raw bytes of plain value types (doubles, Eigen fixed-size vectors, small structs of them): the
@@ -42,6 +45,7 @@ struct Writer {
 struct Reader {
   std::istream& in;
   const std::string& path;
+  bool rst3 = false;  ///< the file is format RST3
   void check() const {
     if (!in) throw std::runtime_error("restart file " + path + ": truncated or unreadable");
   }
@@ -108,17 +112,60 @@ WorldDef readDef(Reader& r) {
   return d;
 }
 
+// The contact histories: tangential springs, then the rolling springs (type C only).
+void histories(Writer& w, const std::vector<contact::History>& tangential,
+               const std::vector<Eigen::Vector3d>& rolling) {
+  w.vec(tangential), w.vec(rolling);
+}
+
+void histories(Reader& r, std::vector<contact::History>& tangential, std::vector<Eigen::Vector3d>& rolling,
+               bool typeC) {
+  if (r.rst3) {
+    struct Rst3History {
+      Eigen::Vector3d spring, rollingSpring;
+    };
+    std::vector<Rst3History> both;
+    r.vec(both);
+    tangential.resize(both.size());
+    rolling.resize(typeC ? both.size() : 0);
+    for (std::size_t k = 0; k < both.size(); ++k) {
+      tangential[k].spring = both[k].spring;
+      if (typeC) rolling[k] = both[k].rollingSpring;  // zero in a file of another model
+    }
+    return;
+  }
+  r.vec(tangential), r.vec(rolling);
+  if (rolling.size() != (typeC ? tangential.size() : 0))
+    throw std::runtime_error("restart file " + r.path + ": rolling spring history does not match the contact model");
+}
+
+void histories(Writer& w, const World::Impl& s) {
+  histories(w, s.pairs.history, s.pairs.rollingSpring);
+}
+void histories(Reader& r, World::Impl& s) {
+  histories(r, s.pairs.history, s.pairs.rollingSpring, s.rollingSprings());
+}
+void wallHistories(Writer& w, const World::Impl& s) {
+  histories(w, s.wallHistory, s.wallRollingSpring);
+}
+void wallHistories(Reader& r, World::Impl& s) {
+  histories(r, s.wallHistory, s.wallRollingSpring, s.rollingSprings());
+}
+
 template <typename Io, typename S>
 void dynamicState(Io& io, S& w) {
   // Same order for writing and reading.
   io.vec(w.bodies.x), io.vec(w.bodies.v), io.vec(w.bodies.L), io.vec(w.bodies.w);
   io.vec(w.bodies.f), io.vec(w.bodies.t), io.vec(w.bodies.q), io.vec(w.bodies.rot);
   io.vec(w.spheres.x), io.vec(w.spheres.xRef);
-  io.vec(w.pairs.rowStart), io.vec(w.pairs.j), io.vec(w.pairs.history), io.vec(w.pairs.rStar), io.vec(w.pairs.mStar);
+  io.vec(w.pairs.rowStart), io.vec(w.pairs.j);
+  histories(io, w);
+  io.vec(w.pairs.rStar), io.vec(w.pairs.mStar);
   io.vec(w.pairs.touching);
   io.vec(w.pairs.colStart), io.vec(w.pairs.pairCol), io.vec(w.pairs.colResult), io.vec(w.pairs.colTouching),
       io.vec(w.pairs.firstColumnRow);
-  io.vec(w.wallHistory), io.vec(w.wallTouching);
+  wallHistories(io, w);
+  io.vec(w.wallTouching);
   io.vec(w.bodyId), io.vec(w.bodySlot), io.vec(w.sphereId), io.vec(w.sphereSlot), io.pod(w.rebuildsSinceSort);
 }
 
@@ -161,10 +208,12 @@ World World::loadRestart(const std::string& path) {
   in.read(magic, sizeof magic);
   if (!in || std::memcmp(magic, kMagic, kMagicStem) != 0)
     throw std::runtime_error("restart file " + path + ": not a Repose DEM restart file (bad magic)");
-  if (std::memcmp(magic, kMagic, sizeof kMagic) != 0)
+  r.rst3 = magic[kMagicStem] == kPreviousVersion && magic[kMagicStem + 1] == '\0';
+  if (!r.rst3 && std::memcmp(magic, kMagic, sizeof kMagic) != 0)
     throw RestartFormatError("restart file " + path + ": written by another version of Repose (format " +
                              std::string(magic + kMagicStem - 3, 4) + ", this build reads " +
-                             std::string(kMagic + kMagicStem - 3, 4) + "); rerun from the start");
+                             std::string(kMagic + kMagicStem - 3, 4) + " and RST" + kPreviousVersion +
+                             "); rerun from the start");
   World world(readDef(r));
   const auto nm = r.pod<std::uint64_t>();
   for (std::uint64_t a = 0; a < nm; ++a) world.addMaterial(r.pod<MaterialDef>());
@@ -207,10 +256,11 @@ World World::loadRestart(const std::string& path) {
   if (s.listValid &&
       (s.pairs.rowStart.size() != ns + 1 || s.pairs.colStart.size() != ns + 1 || s.pairs.firstColumnRow.size() != nb ||
        s.pairs.pairCol.size() != np || s.pairs.colResult.size() != np || s.pairs.colTouching.size() != np ||
-       s.pairs.touching.size() != np))
+       s.pairs.touching.size() != np || s.pairs.rollingSpring.size() != (s.rollingSprings() ? np : 0)))
     throw std::runtime_error("restart file " + path + ": the contact list does not match the spheres");
   if (s.listValid) s.findColumnRows();  // lastColumnRow is derived, not stored
-  if (s.wallHistory.size() != ns * s.walls.size() || s.wallTouching.size() != s.wallHistory.size())
+  if (s.wallHistory.size() != ns * s.walls.size() || s.wallTouching.size() != s.wallHistory.size() ||
+      s.wallRollingSpring.size() != (s.rollingSprings() ? s.wallHistory.size() : 0))
     throw std::runtime_error("restart file " + path + ": wall history does not match the walls");
   // Old list buffers are scratch: the carried history lives in `pairs`.
   return world;

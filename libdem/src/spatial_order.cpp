@@ -99,13 +99,16 @@ bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell) {
   // Wall history rows move with their spheres.
   if (wallStride > 0) {
     std::vector<contact::History> h(wallHistory.size());
+    std::vector<Eigen::Vector3d> rolling(wallRollingSpring.size());
     std::vector<std::uint8_t> t(wallTouching.size());
     for (std::size_t k = 0; k < ns; ++k)
       for (std::size_t w = 0; w < wallStride; ++w) {
         h[k * wallStride + w] = wallHistory[sphereFrom[k] * wallStride + w];
+        if (!rolling.empty()) rolling[k * wallStride + w] = wallRollingSpring[sphereFrom[k] * wallStride + w];
         t[k * wallStride + w] = wallTouching[sphereFrom[k] * wallStride + w];
       }
     wallHistory.swap(h);
+    wallRollingSpring.swap(rolling);
     wallTouching.swap(t);
   }
 
@@ -113,19 +116,21 @@ bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell) {
   // touching pairs have any. A pair whose ends swap order (i' > j') sees its relative
   // displacement and rolling spring from the other side: both change sign.
   if (!oldPairs.rowStart.empty()) {
-    std::vector<std::tuple<std::uint32_t, std::uint32_t, contact::History>> kept;
+    const bool withRolling = rollingSprings();
+    std::vector<std::tuple<std::uint32_t, std::uint32_t, contact::History, Eigen::Vector3d>> kept;
     const std::size_t rows = oldPairs.rowStart.size() - 1;
     for (std::size_t i = 0; i < rows; ++i)
       for (std::uint32_t p = oldPairs.rowStart[i]; p < oldPairs.rowStart[i + 1]; ++p) {
         if (!oldPairs.touching[p]) continue;
         std::uint32_t a = sphereTo[i], b = sphereTo[oldPairs.j[p]];
         contact::History h = oldPairs.history[p];
+        Eigen::Vector3d rolling = withRolling ? oldPairs.rollingSpring[p] : Eigen::Vector3d::Zero();
         if (a > b) {
           std::swap(a, b);
           h.spring = -h.spring;
-          h.rollingSpring = -h.rollingSpring;
+          rolling = -rolling;
         }
-        kept.emplace_back(a, b, h);
+        kept.emplace_back(a, b, h, rolling);
       }
     std::sort(kept.begin(), kept.end(), [](const auto& x, const auto& y) {
       return std::tie(std::get<0>(x), std::get<1>(x)) < std::tie(std::get<0>(y), std::get<1>(y));
@@ -133,11 +138,13 @@ bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell) {
     oldPairs.rowStart.assign(ns + 1, 0);
     oldPairs.j.resize(kept.size());
     oldPairs.history.resize(kept.size());
+    oldPairs.rollingSpring.resize(withRolling ? kept.size() : 0);
     oldPairs.touching.assign(kept.size(), 1);
     for (std::size_t k = 0; k < kept.size(); ++k) {
       ++oldPairs.rowStart[std::get<0>(kept[k]) + 1];
       oldPairs.j[k] = std::get<1>(kept[k]);
       oldPairs.history[k] = std::get<2>(kept[k]);
+      if (withRolling) oldPairs.rollingSpring[k] = std::get<3>(kept[k]);
     }
     for (std::size_t i = 0; i < ns; ++i) oldPairs.rowStart[i + 1] += oldPairs.rowStart[i];
   }

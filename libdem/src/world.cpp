@@ -413,8 +413,17 @@ std::uint64_t World::stateHash() const {
   mix(b.v.data(), b.size() * sizeof(Eigen::Vector3d));
   mix(b.L.data(), b.size() * sizeof(Eigen::Vector3d));
   mix(b.q.data(), b.size() * sizeof(Eigen::Quaterniond));
-  mix(w.pairs.history.data(), w.pairs.size() * sizeof(contact::History));
-  mix(w.wallHistory.data(), w.wallHistory.size() * sizeof(contact::History));
+  // Per contact its tangential spring, then its rolling spring (zero where the model keeps none):
+  // the digest of restart format RST3, which stored both together, and of earlier runs.
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  auto histories = [&](const std::vector<contact::History>& tangential, const std::vector<Eigen::Vector3d>& rolling) {
+    for (std::size_t k = 0; k < tangential.size(); ++k) {
+      mix(&tangential[k].spring, sizeof(Eigen::Vector3d));
+      mix(rolling.empty() ? &zero : &rolling[k], sizeof(Eigen::Vector3d));
+    }
+  };
+  histories(w.pairs.history, w.pairs.rollingSpring);
+  histories(w.wallHistory, w.wallRollingSpring);
   mix(&w.time, sizeof w.time);
   return h;
 }
@@ -464,20 +473,25 @@ void World::Impl::freezeTimeStep() {
 void World::Impl::resizeWallHistory() {
   // Row-major by sphere, `wallStride` slots per sphere: new spheres append rows; a new wall
   // re-lays the rows out, keeping the history of the old walls.
+  const std::size_t slots = spheres.size() * walls.size(), rollingSlots = rollingSprings() ? slots : 0;
   if (walls.size() == wallStride) {
-    wallHistory.resize(spheres.size() * walls.size());
-    wallTouching.resize(spheres.size() * walls.size(), 0);
+    wallHistory.resize(slots);
+    wallRollingSpring.resize(rollingSlots, Eigen::Vector3d::Zero());
+    wallTouching.resize(slots, 0);
     return;
   }
-  std::vector<contact::History> next(spheres.size() * walls.size());
-  std::vector<std::uint8_t> nextTouching(next.size(), 0);
+  std::vector<contact::History> next(slots);
+  std::vector<Eigen::Vector3d> nextRolling(rollingSlots, Eigen::Vector3d::Zero());
+  std::vector<std::uint8_t> nextTouching(slots, 0);
   const std::size_t oldSpheres = wallStride ? wallHistory.size() / wallStride : 0;
   for (std::size_t s = 0; s < oldSpheres; ++s)
     for (std::size_t k = 0; k < wallStride; ++k) {
       next[s * walls.size() + k] = wallHistory[s * wallStride + k];
+      if (rollingSlots) nextRolling[s * walls.size() + k] = wallRollingSpring[s * wallStride + k];
       nextTouching[s * walls.size() + k] = wallTouching[s * wallStride + k];
     }
   wallHistory = std::move(next);
+  wallRollingSpring = std::move(nextRolling);
   wallTouching = std::move(nextTouching);
   wallStride = walls.size();
 }

@@ -72,8 +72,9 @@ struct PairList {
   std::vector<std::uint32_t> rowStart;  ///< per sphere i, into j / history (size spheres + 1)
   std::vector<std::uint32_t> j;
   std::vector<contact::History> history;
-  std::vector<double> rStar, mStar;    ///< reduced radius and mass of the pair
-  std::vector<std::uint8_t> touching;  ///< the pair is in contact now
+  std::vector<Eigen::Vector3d> rollingSpring;  ///< type C rolling spring torque per pair; empty for other models
+  std::vector<double> rStar, mStar;            ///< reduced radius and mass of the pair
+  std::vector<std::uint8_t> touching;          ///< the pair is in contact now
   /// What a contact does to j: the force on sphere j and the torque on its body.
   struct ColumnResult {
     Eigen::Vector3d force, torque;
@@ -149,9 +150,10 @@ struct World::Impl {
   Bodies bodies;
   Spheres spheres;
   PairList pairs, oldPairs;
-  std::vector<contact::History> wallHistory;                               ///< spheres × walls, row-major by sphere
-  std::vector<std::uint8_t> wallTouching;                                  ///< same layout: the contact is active
-  std::size_t wallStride = 0;                                              ///< walls in the wallHistory layout
+  std::vector<contact::History> wallHistory;       ///< spheres × walls, row-major by sphere
+  std::vector<Eigen::Vector3d> wallRollingSpring;  ///< same layout, type C only (empty for other models)
+  std::vector<std::uint8_t> wallTouching;          ///< same layout: the contact is active
+  std::size_t wallStride = 0;                      ///< walls in the wallHistory layout
   std::vector<std::uint32_t> cellStart, cellSphere, sphereCell, rowCount;  // neighbour search scratch
   std::vector<std::vector<std::uint32_t>> rowScratch;                      // per-thread rows of the list build
   // Public numbering (order added) against storage slots, changed by the spatial re-sort.
@@ -175,6 +177,9 @@ struct World::Impl {
   double worstPairOverlap = 0, worstWallOverlap = 0;  ///< max overlap / radius in the last force pass
   Profile profile;
 
+  /// The contact model keeps a rolling spring per contact (type C): PairList::rollingSpring and
+  /// wallRollingSpring are then sized with the pairs and wall slots, else empty.
+  bool rollingSprings() const { return model.rolling == contact::Rolling::typeC; }
   int threads() const;
   /// Loops run on several threads: more than one requested and enough spheres to pay for it.
   bool parallel() const { return threads() > 1 && spheres.size() >= def.parallelThreshold; }

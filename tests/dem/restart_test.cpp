@@ -62,8 +62,31 @@ TEST_CASE("dem restart: a file from another format version is rejected as such, 
     f.seekp(14);
     f.put('2');  // the format version before the contact-pass change
   }
-  CHECK_THROWS_WITH_AS(dem::World::loadRestart(path), doctest::Contains("format RST2, this build reads RST3"),
+  CHECK_THROWS_WITH_AS(dem::World::loadRestart(path), doctest::Contains("format RST2, this build reads RST4 and RST3"),
                        std::runtime_error);
+  std::remove(path.c_str());
+}
+
+// tests/data/dem/rst3_type_c.restart: 40 clumps of 3 spheres (BedDef, r 2 mm, spacing 1.05,
+// initial speed 0.5 m/s, rolling type C) after 11,619 steps, 40 touching pairs, written in format
+// RST3 by libdem at 3f7627c, which printed its stateHash 5c59ecdad8bbb760.
+TEST_CASE("dem restart: a format RST3 file of the previous version resumes with its rolling springs") {
+  const std::string rst3 = std::string(REPOSE_TEST_DATA_DIR) + "/dem/rst3_type_c.restart";
+  dem::World old = dem::World::loadRestart(rst3);
+  CHECK(old.stepCount() == 11619);
+  CHECK(old.contactCount() == 40);
+  // The digest covers the tangential and the rolling springs of every contact, as in RST3.
+  CHECK(old.stateHash() == 0x5c59ecdad8bbb760ull);
+  // Saved again (RST4) and resumed, it continues as the world read from RST3 does.
+  const std::string path = tempPath("repose_dem_restart_from_rst3.bin");
+  old.saveRestart(path);
+  dem::World resaved = dem::World::loadRestart(path);
+  CHECK(resaved.stateHash() == old.stateHash());
+  for (int k = 0; k < 500; ++k) {
+    old.step();
+    resaved.step();
+  }
+  CHECK(resaved.stateHash() == old.stateHash());
   std::remove(path.c_str());
 }
 

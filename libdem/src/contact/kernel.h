@@ -28,10 +28,11 @@ struct Contact {
   bool wall;                                ///< j is a wall: no torque on j
 };
 
-/// Per-contact history: tangential spring δt and the type C rolling spring torque.
+/// Per-contact history: the tangential spring δt. The type C rolling spring torque, the only
+/// other state a contact keeps, is stored apart and only under type C: the other models would
+/// otherwise carry 24 unused bytes per listed pair and wall slot through every step.
 struct History {
   Eigen::Vector3d spring = Eigen::Vector3d::Zero();
-  Eigen::Vector3d rollingSpring = Eigen::Vector3d::Zero();
 };
 
 struct Result {
@@ -40,10 +41,11 @@ struct Result {
   Eigen::Vector3d rollingJ;  ///< rolling torque on body j [N m]
 };
 
-/// The contact law of DESIGN.md, sub-models chosen by `m`. Always inlined into the two contact
-/// loops: the call overhead and the lost common subexpressions cost a third of the loop.
+/// The contact law of DESIGN.md, sub-models chosen by `m`; `rollingSpring` is the contact's type C
+/// rolling spring torque (read only under type C). Always inlined into the two contact loops: the
+/// call overhead and the lost common subexpressions cost a third of the loop.
 [[gnu::always_inline]] inline Result contactForce(const Model& m, const PairConstants& pair, const Contact& c,
-                                                  History& history, double dt) {
+                                                  History& history, Eigen::Vector3d* rollingSpring, double dt) {
   // Local copies: the history is stored once at the end, and a store through a double reference
   // could otherwise alias the pair constants, making the compiler reload them after each one.
   const PairConstants p = pair;
@@ -71,12 +73,14 @@ struct Result {
     if (!c.wall)
       r.rollingJ = rollingTypeA(p.muRolling, fnLimit, c.leverJ, c.omegaJ, c.rateJ, c.invRateJ, c.inertiaOverDtJ);
   } else if (m.rolling == Rolling::typeC) {
-    projectToTangentPlane(h.rollingSpring, c.n);
+    Eigen::Vector3d spring = *rollingSpring;
+    projectToTangentPlane(spring, c.n);
     Eigen::Vector3d wr = c.omegaI - c.omegaJ;
     wr -= wr.dot(c.n) * c.n;
-    r.rollingI = rollingTypeC(h.rollingSpring, wr, dt, p.muRolling, c.rStar, hz.stiffness, fnLimit, c.rollingInertia,
+    r.rollingI = rollingTypeC(spring, wr, dt, p.muRolling, c.rStar, hz.stiffness, fnLimit, c.rollingInertia,
                               m.rollingDampingRatio);
     r.rollingJ = -r.rollingI;
+    *rollingSpring = spring;
   }
   history = h;
   return r;
