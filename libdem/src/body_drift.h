@@ -35,15 +35,15 @@ inline World::Impl::DriftStep World::Impl::driftStep(std::int64_t stepIndex) con
   return {dt, 0.25 * skin * skin, (stepIndex & 255) == 0};
 }
 
-inline bool World::Impl::driftBody(std::size_t b, const DriftStep& d) {
+inline bool World::Impl::driftBody(std::size_t b, const DriftStep& d, const BodyConstants& constants) {
   const double h = d.h;
-  halfKick(b, h);
+  halfKick(b, h, constants);
   const Eigen::Vector3d x = bodies.x[b] + h * bodies.v[b];
   bodies.x[b] = x;
-  const Eigen::Vector3d& invI = bodies.invInertia[b];
+  const Eigen::Vector3d& invI = constants.invInertia;
   Eigen::Quaterniond q = bodies.q[b];
   const std::uint32_t s0 = bodies.firstSphere[b];
-  if (bodies.isotropic[b]) {
+  if (constants.isotropic) {
     // ω = L / I is constant over the drift: one exact rotation by |ω| h about ω̂. A single
     // sphere sits at its centre of mass, so neither its position nor the physics depends on
     // the orientation, and its rotation matrix is not kept (world_impl.h).

@@ -37,6 +37,8 @@ double World::Impl::pairContacts(std::size_t i, std::int64_t& touching, Eigen::V
   const double ri = spheres.r[i], invRi = spheres.invR[i];
   const std::uint32_t bi = spheres.body[i];
   const MaterialId mi = spheres.material[i];
+  // i's body constants in locals: the loop's stores could otherwise alias them.
+  const BodyConstants ki = constantsOf(bi);
   for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p) {
     const std::uint32_t j = pairs.j[p];
     const Eigen::Vector3d d = spheres.x[j] - xi;
@@ -63,7 +65,8 @@ double World::Impl::pairContacts(std::size_t i, std::int64_t& touching, Eigen::V
     // Contact point cp = x_i + (R_i − δ/2) n. Two single spheres (centre = centre of mass) have
     // their arms along n, cp − x_i = a_i n and cp − x_j = −a_j n, which saves two cross
     // products and the body positions; clumps need the arms themselves.
-    const bool spheresOnly = bodies.isotropic[bi] && bodies.isotropic[bj];
+    const BodyConstants& kj = constantsOf(bj);
+    const bool spheresOnly = ki.isotropic && kj.isotropic;
     const double ai = ri - 0.5 * c.overlap, aj = rj - 0.5 * c.overlap;
     Eigen::Vector3d armI = Eigen::Vector3d::Zero(), armJ = Eigen::Vector3d::Zero();
     if (spheresOnly) {
@@ -80,16 +83,15 @@ double World::Impl::pairContacts(std::size_t i, std::int64_t& touching, Eigen::V
     c.omegaJ = bodies.w[bj];
     c.wall = false;
     if (m.rolling == contact::Rolling::typeA) {
-      c.leverI = bodies.isotropic[bi] ? ai : armI.norm();
-      c.leverJ = bodies.isotropic[bj] ? aj : armJ.norm();
-      c.inertiaOverDtI = bodies.minInertia[bi] * invDt;
-      c.inertiaOverDtJ = bodies.minInertia[bj] * invDt;
+      c.leverI = ki.isotropic ? ai : armI.norm();
+      c.leverJ = kj.isotropic ? aj : armJ.norm();
+      c.inertiaOverDtI = ki.minInertia * invDt;
+      c.inertiaOverDtJ = kj.minInertia * invDt;
       c.rateI = bodies.spin[bi].rate, c.invRateI = bodies.spin[bi].invRate;
       c.rateJ = bodies.spin[bj].rate, c.invRateJ = bodies.spin[bj].invRate;
     } else if (m.rolling == contact::Rolling::typeC) {
       const double li = spheresOnly ? ai * ai : armI.squaredNorm(), lj = spheresOnly ? aj * aj : armJ.squaredNorm();
-      c.rollingInertia =
-          1 / (1 / (bodies.minInertia[bi] + bodies.mass[bi] * li) + 1 / (bodies.minInertia[bj] + bodies.mass[bj] * lj));
+      c.rollingInertia = 1 / (1 / (ki.minInertia + ki.mass * li) + 1 / (kj.minInertia + kj.mass * lj));
     }
     const contact::Result r =
         contact::contactForce(m, materials.pair(mi, spheres.material[j]), c, pairs.history[p],
@@ -162,16 +164,17 @@ double World::Impl::wallContacts(std::size_t s, std::int64_t& touching, Eigen::V
     const Eigen::Vector3d arm = cp - bodies.x[b];
     c.vRel = bodies.v[b] + bodies.w[b].cross(arm) - wall.velocity;
     c.rStar = rs;
-    c.mStar = bodies.mass[b];
+    const BodyConstants& body = constantsOf(b);
+    c.mStar = body.mass;
     c.omegaI = bodies.w[b];
     c.omegaJ.setZero();
     c.wall = true;
     if (model.rolling == contact::Rolling::typeA) {
-      c.leverI = bodies.isotropic[b] ? rs - 0.5 * overlap : arm.norm();
-      c.inertiaOverDtI = bodies.minInertia[b] * invDt;
+      c.leverI = body.isotropic ? rs - 0.5 * overlap : arm.norm();
+      c.inertiaOverDtI = body.minInertia * invDt;
       c.rateI = bodies.spin[b].rate, c.invRateI = bodies.spin[b].invRate;
     } else if (model.rolling == contact::Rolling::typeC) {
-      c.rollingInertia = bodies.minInertia[b] + bodies.mass[b] * arm.squaredNorm();
+      c.rollingInertia = body.minInertia + body.mass * arm.squaredNorm();
     }
     const contact::Result r =
         contact::contactForce(model, materials.pair(spheres.material[s], wall.material), c, wallHistory[slot],
@@ -261,16 +264,17 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
     bodies.f[b] = force;
     bodies.t[b] = torque;
     if (!kick) return;
-    halfKick(b, dt);
-    updateSpin(b);
+    const BodyConstants k = constantsOf(b);  // a copy: the kick's stores could alias a reference
+    halfKick(b, dt, k);
+    updateSpin(b, k);
     if (unstable(b) && (t.unstable == none || static_cast<std::int64_t>(b) < t.unstable))
       t.unstable = static_cast<std::int64_t>(b);
-    if (driftNext) t.moved = driftBody(b, next) || t.moved;
+    if (driftNext) t.moved = driftBody(b, next, k) || t.moved;
   };
   // Every term on body b in a fixed order: gravity, each sphere's walls and row pairs (the column
   // slots come when it finishes).
   auto bodyContacts = [&](std::uint32_t b, Tally& t, Eigen::Vector3d& force, Eigen::Vector3d& torque) {
-    force = bodies.mass[b] * def.gravity;
+    force = constantsOf(b).mass * def.gravity;
     torque.setZero();
     const std::uint32_t s0 = bodies.firstSphere[b], s1 = s0 + bodies.sphereCount[b];
     for (std::uint32_t s = s0; s < s1; ++s) {

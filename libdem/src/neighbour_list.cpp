@@ -126,7 +126,7 @@ void World::Impl::buildList() {
       for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p) {
         const std::uint32_t j = pairs.j[p];
         const double ri = spheres.r[i], rj = spheres.r[j];
-        const double mi = bodies.mass[spheres.body[i]], mj = bodies.mass[spheres.body[j]];
+        const double mi = constantsOf(spheres.body[i]).mass, mj = constantsOf(spheres.body[j]).mass;
         pairs.rStar[p] = ri * rj / (ri + rj);
         pairs.mStar[p] = mi * mj / (mi + mj);
         while (o < oEnd && oldPairs.j[o] < j) ++o;

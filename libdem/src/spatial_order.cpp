@@ -73,16 +73,13 @@ bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell) {
   for (std::size_t k = 0; k < ns; ++k) sphereTo[sphereFrom[k]] = static_cast<std::uint32_t>(k);
 
   std::vector<Eigen::Vector3d> v3;
-  for (auto* a : {&bodies.x, &bodies.v, &bodies.L, &bodies.w, &bodies.f, &bodies.t, &bodies.invInertia})
-    permute(*a, bodyFrom, v3);
+  for (auto* a : {&bodies.x, &bodies.v, &bodies.L, &bodies.w, &bodies.f, &bodies.t}) permute(*a, bodyFrom, v3);
   permute(bodies.q, bodyFrom);
   permute(bodies.spin, bodyFrom);
   permute(bodies.rot, bodyFrom);
   std::vector<double> d;
-  for (auto* a : {&bodies.invMass, &bodies.mass, &bodies.minInertia}) permute(*a, bodyFrom, d);
   std::vector<std::uint32_t> u;
   for (auto* a : {&bodies.type, &bodies.sphereCount, &bodyId}) permute(*a, bodyFrom, u);
-  permute(bodies.isotropic, bodyFrom);
   for (std::uint32_t b = 0, first = 0; b < nb; ++b) {
     bodies.firstSphere[b] = first;
     first += bodies.sphereCount[b];

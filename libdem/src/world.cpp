@@ -79,6 +79,13 @@ ClumpTypeId World::addClumpType(const ClumpShape& shape, MaterialId material) {
   t.principal = Eigen::Quaterniond(t.mass.principalAxes).normalized();
   const Eigen::Matrix3d toPrincipal = t.mass.principalAxes.transpose();
   for (const Eigen::Vector3d& c : shape.centres) t.offsets.push_back(toPrincipal * (c - t.mass.centreOfMass));
+  BodyConstants k;
+  k.mass = t.mass.mass;
+  k.invMass = 1 / t.mass.mass;
+  k.invInertia = t.mass.principalMoments.cwiseInverse();
+  k.minInertia = t.mass.principalMoments.minCoeff();
+  k.isotropic = t.isotropic;
+  w.typeConstants.push_back(k);
   w.types.push_back(std::move(t));
   return static_cast<ClumpTypeId>(w.types.size() - 1);
 }
@@ -104,14 +111,9 @@ std::size_t World::addClump(ClumpTypeId type, const ClumpInit& init) {
   b.spin.emplace_back();                       // set from ω before any contact pass
   b.f.push_back(t.mass.mass * w.def.gravity);  // until its first contact forces: gravity only
   b.t.push_back(Eigen::Vector3d::Zero());
-  b.mass.push_back(t.mass.mass);
-  b.invMass.push_back(1 / t.mass.mass);
-  b.invInertia.push_back(moments.cwiseInverse());
-  b.minInertia.push_back(moments.minCoeff());
   b.type.push_back(type);
   b.firstSphere.push_back(static_cast<std::uint32_t>(w.spheres.size()));
   b.sphereCount.push_back(static_cast<std::uint32_t>(t.offsets.size()));
-  b.isotropic.push_back(t.isotropic ? 1 : 0);
   w.bodyId.push_back(static_cast<std::uint32_t>(b.size() - 1));  // appended: id and slot agree
   w.bodySlot.push_back(static_cast<std::uint32_t>(b.size() - 1));
   Spheres& s = w.spheres;
@@ -201,10 +203,11 @@ void World::setBodyVelocity(std::size_t body, const Eigen::Vector3d& velocity, c
   Bodies& b = w.bodies;
   b.v[body] = velocity;
   b.w[body] = angularVelocity;
-  b.L[body] = b.isotropic[body]
-                  ? Eigen::Vector3d(angularVelocity / b.invInertia[body][0])
-                  : Eigen::Vector3d(b.rot[body] *
-                                    (b.rot[body].transpose() * angularVelocity).cwiseQuotient(b.invInertia[body]));
+  const BodyConstants& k = w.constantsOf(body);
+  b.L[body] =
+      k.isotropic
+          ? Eigen::Vector3d(angularVelocity / k.invInertia[0])
+          : Eigen::Vector3d(b.rot[body] * (b.rot[body].transpose() * angularVelocity).cwiseQuotient(k.invInertia));
 }
 
 void World::setThreads(int threads) {
@@ -329,7 +332,7 @@ Eigen::Vector3d World::bodyForce(std::size_t body) const {
   return impl_->bodies.f[impl_->slotOfBody(body)];
 }
 double World::bodyMass(std::size_t body) const {
-  return impl_->bodies.mass[impl_->slotOfBody(body)];
+  return impl_->constantsOf(impl_->slotOfBody(body)).mass;
 }
 Eigen::Vector3d World::spherePosition(std::size_t sphere) const {
   return impl_->spheres.x[impl_->slotOfSphere(sphere)];
@@ -363,21 +366,22 @@ CylinderDef World::wallCylinder(WallId wall) const {
 double World::kineticEnergy() const {
   const Bodies& b = impl_->bodies;
   double e = 0;
-  for (std::size_t i = 0; i < b.size(); ++i) e += 0.5 * b.mass[i] * b.v[i].squaredNorm() + 0.5 * b.L[i].dot(b.w[i]);
+  for (std::size_t i = 0; i < b.size(); ++i)
+    e += 0.5 * impl_->constantsOf(i).mass * b.v[i].squaredNorm() + 0.5 * b.L[i].dot(b.w[i]);
   return e;
 }
 
 Eigen::Vector3d World::linearMomentum() const {
   const Bodies& b = impl_->bodies;
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < b.size(); ++i) p += b.mass[i] * b.v[i];
+  for (std::size_t i = 0; i < b.size(); ++i) p += impl_->constantsOf(i).mass * b.v[i];
   return p;
 }
 
 Eigen::Vector3d World::angularMomentum() const {
   const Bodies& b = impl_->bodies;
   Eigen::Vector3d l = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < b.size(); ++i) l += b.L[i] + b.mass[i] * b.x[i].cross(b.v[i]);
+  for (std::size_t i = 0; i < b.size(); ++i) l += b.L[i] + impl_->constantsOf(i).mass * b.x[i].cross(b.v[i]);
   return l;
 }
 

@@ -26,6 +26,16 @@ struct ClumpType {
   bool isotropic = false;                ///< all principal moments equal (a single sphere)
 };
 
+/// What every body of one clump type shares, in a table of a few entries (it stays in L1) read
+/// through Bodies::type: per-body copies would be 49 more bytes per body to stream through the
+/// cache in every step, and more lines to fetch for each contact partner.
+struct BodyConstants {
+  double mass = 0, invMass = 0;
+  Eigen::Vector3d invInertia = Eigen::Vector3d::Zero();  ///< 1 / principal moments
+  double minInertia = 0;                                 ///< smallest principal moment
+  bool isotropic = false;                                ///< all principal moments equal (a single sphere)
+};
+
 /// A wall slot: planes (also box faces) and z-axis cylinders, with a prescribed velocity.
 struct Wall {
   World::WallKind kind = World::WallKind::plane;
@@ -47,11 +57,8 @@ struct Bodies {
   std::vector<SpinRate> spin;
   std::vector<Eigen::Quaterniond> q;  ///< principal frame → world
   std::vector<Eigen::Matrix3d> rot;   ///< rotation matrix of q; not kept for isotropic bodies
-  std::vector<double> invMass, mass;
-  std::vector<Eigen::Vector3d> invInertia;  ///< 1 / principal moments
-  std::vector<double> minInertia;           ///< smallest principal moment
-  std::vector<std::uint32_t> type, firstSphere, sphereCount;
-  std::vector<std::uint8_t> isotropic;
+  std::vector<std::uint32_t> type;    ///< clump type: mass and inertia in World::Impl::typeConstants
+  std::vector<std::uint32_t> firstSphere, sphereCount;
   std::size_t size() const { return x.size(); }
 };
 
@@ -146,6 +153,7 @@ struct World::Impl {
   contact::Model model;
   MaterialTable materials;
   std::vector<ClumpType> types;
+  std::vector<BodyConstants> typeConstants;  ///< per clump type
   std::vector<Wall> walls;
   Bodies bodies;
   Spheres spheres;
@@ -180,6 +188,7 @@ struct World::Impl {
   /// The contact model keeps a rolling spring per contact (type C): PairList::rollingSpring and
   /// wallRollingSpring are then sized with the pairs and wall slots, else empty.
   bool rollingSprings() const { return model.rolling == contact::Rolling::typeC; }
+  const BodyConstants& constantsOf(std::size_t b) const { return typeConstants[bodies.type[b]]; }
   int threads() const;
   /// Loops run on several threads: more than one requested and enough spheres to pay for it.
   bool parallel() const { return threads() > 1 && spheres.size() >= def.parallelThreshold; }
@@ -194,7 +203,8 @@ struct World::Impl {
   };
   DriftStep driftStep(std::int64_t stepIndex) const;  // body_drift.h
   /// One body's drift for the step `d` (body_drift.h); true: one of its spheres left its skin.
-  [[gnu::always_inline]] inline bool driftBody(std::size_t b, const DriftStep& d);
+  /// `k` is constantsOf(b), looked up once by the caller for the kick and the drift.
+  [[gnu::always_inline]] inline bool driftBody(std::size_t b, const DriftStep& d, const BodyConstants& k);
   void moveWalls() {
     for (Wall& w : walls) w.point += dt * w.velocity;
   }
@@ -235,8 +245,8 @@ struct World::Impl {
   std::size_t sphereBegin(std::size_t b) const { return b < bodies.size() ? bodies.firstSphere[b] : spheres.size(); }
   void guard(std::int64_t unstableBody) const;  // instability check; throws with the reason
   void resizeWallHistory();
-  void halfKick(std::size_t b, double h) {
-    bodies.v[b] += (0.5 * h * bodies.invMass[b]) * bodies.f[b];
+  void halfKick(std::size_t b, double h, const BodyConstants& k) {
+    bodies.v[b] += (0.5 * h * k.invMass) * bodies.f[b];
     bodies.L[b] += (0.5 * h) * bodies.t[b];
   }
   /// Body b moves faster than maxSpeed or its state is not finite: a finite, bounded v keeps x
@@ -245,9 +255,9 @@ struct World::Impl {
     return !(bodies.v[b].squaredNorm() <= def.maxSpeed * def.maxSpeed) || !(bodies.w[b].squaredNorm() < 1e300);
   }
   /// ω from L and the orientation (an isotropic body needs no rotation matrix).
-  void updateSpin(std::size_t b) {
-    const Eigen::Vector3d& invI = bodies.invInertia[b];
-    if (bodies.isotropic[b]) {
+  void updateSpin(std::size_t b, const BodyConstants& k) {
+    const Eigen::Vector3d& invI = k.invInertia;
+    if (k.isotropic) {
       bodies.w[b] = bodies.L[b] * invI[0];
       return;
     }
