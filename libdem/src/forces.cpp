@@ -77,8 +77,8 @@ double World::Impl::pairContacts(std::size_t i, std::int64_t& touching, Eigen::V
       armJ = cp - bodies.x[bj];
       c.vRel = (bodies.v[bi] + bodies.w[bi].cross(armI)) - (bodies.v[bj] + bodies.w[bj].cross(armJ));
     }
-    c.rStar = pairs.rStar[p];
-    c.mStar = pairs.mStar[p];
+    c.rStar = pairs.reduced[p].rStar;
+    c.mStar = pairs.reduced[p].mStar;
     c.omegaI = bodies.w[bi];
     c.omegaJ = bodies.w[bj];
     c.wall = false;

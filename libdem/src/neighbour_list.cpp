@@ -110,8 +110,7 @@ void World::Impl::buildList() {
       pairs.j.resize(total);
       pairs.history.resize(total);
       pairs.rollingSpring.resize(rollingSprings() ? total : 0);
-      pairs.rStar.resize(total);
-      pairs.mStar.resize(total);
+      pairs.reduced.resize(total);
       pairs.touching.resize(total);
     }
     if (hi > lo) std::copy(buffer.begin(), buffer.end(), pairs.j.begin() + pairs.rowStart[lo]);
@@ -127,8 +126,7 @@ void World::Impl::buildList() {
         const std::uint32_t j = pairs.j[p];
         const double ri = spheres.r[i], rj = spheres.r[j];
         const double mi = constantsOf(spheres.body[i]).mass, mj = constantsOf(spheres.body[j]).mass;
-        pairs.rStar[p] = ri * rj / (ri + rj);
-        pairs.mStar[p] = mi * mj / (mi + mj);
+        pairs.reduced[p] = {ri * rj / (ri + rj), mi * mj / (mi + mj)};
         while (o < oEnd && oldPairs.j[o] < j) ++o;
         if (o < oEnd && oldPairs.j[o] == j && oldPairs.touching[o]) {
           pairs.history[p] = oldPairs.history[o];

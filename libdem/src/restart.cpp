@@ -16,8 +16,9 @@ namespace dem {
 namespace {
 
 // The last character is the format's version: a change to the saved state bumps it. RST4 stores
-// the type C rolling springs apart from the tangential ones (none for the other models); RST3,
-// still read, stored both in one 48-byte history per pair and wall slot.
+// the type C rolling springs apart from the tangential ones (none for the other models) and a
+// pair's R* and m* together; RST3, still read, stored both springs in one 48-byte history per pair
+// and wall slot, and R* and m* in two arrays.
 constexpr char kMagic[16] = "REPOSE-DEM-RST4";
 constexpr char kPreviousVersion = '3';
 constexpr std::size_t kMagicStem = 14;  // "REPOSE-DEM-RST"
@@ -152,6 +153,23 @@ void wallHistories(Reader& r, World::Impl& s) {
   histories(r, s.wallHistory, s.wallRollingSpring, s.rollingSprings());
 }
 
+// The pairs' R* and m*: one array of both (RST4), two arrays in RST3.
+void reducedPairs(Writer& w, const std::vector<PairList::Reduced>& reduced) {
+  w.vec(reduced);
+}
+void reducedPairs(Reader& r, std::vector<PairList::Reduced>& reduced) {
+  if (!r.rst3) {
+    r.vec(reduced);
+    return;
+  }
+  std::vector<double> rStar, mStar;
+  r.vec(rStar), r.vec(mStar);
+  if (rStar.size() != mStar.size())
+    throw std::runtime_error("restart file " + r.path + ": the contact list does not match the spheres");
+  reduced.resize(rStar.size());
+  for (std::size_t k = 0; k < rStar.size(); ++k) reduced[k] = {rStar[k], mStar[k]};
+}
+
 template <typename Io, typename S>
 void dynamicState(Io& io, S& w) {
   // Same order for writing and reading.
@@ -160,7 +178,7 @@ void dynamicState(Io& io, S& w) {
   io.vec(w.spheres.x), io.vec(w.spheres.xRef);
   io.vec(w.pairs.rowStart), io.vec(w.pairs.j);
   histories(io, w);
-  io.vec(w.pairs.rStar), io.vec(w.pairs.mStar);
+  reducedPairs(io, w.pairs.reduced);
   io.vec(w.pairs.touching);
   io.vec(w.pairs.colStart), io.vec(w.pairs.pairCol), io.vec(w.pairs.colResult), io.vec(w.pairs.colTouching),
       io.vec(w.pairs.firstColumnRow);
@@ -256,7 +274,8 @@ World World::loadRestart(const std::string& path) {
   if (s.listValid &&
       (s.pairs.rowStart.size() != ns + 1 || s.pairs.colStart.size() != ns + 1 || s.pairs.firstColumnRow.size() != nb ||
        s.pairs.pairCol.size() != np || s.pairs.colResult.size() != np || s.pairs.colTouching.size() != np ||
-       s.pairs.touching.size() != np || s.pairs.rollingSpring.size() != (s.rollingSprings() ? np : 0)))
+       s.pairs.touching.size() != np || s.pairs.reduced.size() != np ||
+       s.pairs.rollingSpring.size() != (s.rollingSprings() ? np : 0)))
     throw std::runtime_error("restart file " + path + ": the contact list does not match the spheres");
   if (s.listValid) s.findColumnRows();  // lastColumnRow is derived, not stored
   if (s.wallHistory.size() != ns * s.walls.size() || s.wallTouching.size() != s.wallHistory.size() ||

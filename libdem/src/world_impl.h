@@ -80,8 +80,12 @@ struct PairList {
   std::vector<std::uint32_t> j;
   std::vector<contact::History> history;
   std::vector<Eigen::Vector3d> rollingSpring;  ///< type C rolling spring torque per pair; empty for other models
-  std::vector<double> rStar, mStar;            ///< reduced radius and mass of the pair
-  std::vector<std::uint8_t> touching;          ///< the pair is in contact now
+  /// Reduced radius and mass of a pair, side by side: a touching pair reads both, from one line.
+  struct Reduced {
+    double rStar, mStar;
+  };
+  std::vector<Reduced> reduced;
+  std::vector<std::uint8_t> touching;  ///< the pair is in contact now
   /// What a contact does to j: the force on sphere j and the torque on its body.
   struct ColumnResult {
     Eigen::Vector3d force, torque;
