@@ -35,9 +35,10 @@ inline World::Impl::DriftStep World::Impl::driftStep(std::int64_t stepIndex) con
   return {dt, 0.25 * skin * skin, (stepIndex & 255) == 0};
 }
 
-inline bool World::Impl::driftBody(std::size_t b, const DriftStep& d, const BodyConstants& constants) {
+inline bool World::Impl::driftBody(std::size_t b, const DriftStep& d, const BodyConstants& constants,
+                                   const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
   const double h = d.h;
-  halfKick(b, h, constants);
+  halfKick(b, h, constants, force, torque);
   const Eigen::Vector3d x = bodies.x[b] + h * bodies.v[b];
   bodies.x[b] = x;
   const Eigen::Vector3d& invI = constants.invInertia;

@@ -258,18 +258,23 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
     return clock::now() - waitBegin;
   };
   // Every contact of body b is computed by now, and no later one reads it: b takes its second
-  // half kick and, within World::advance, goes on at once into the next step's drift.
+  // half kick and, within World::advance, goes on at once into the next step's drift. Both kicks
+  // take the force and torque from registers; they are stored (48 bytes per body) only where the
+  // batch returns, for the next call's first drift and for World::bodyForce. After a step that
+  // stops the batch on an unstable body, the guard throws with the forces of the step before.
   auto finish = [&](std::size_t b, const Eigen::Vector3d& force, const Eigen::Vector3d& torque, Tally& t)
       __attribute__((always_inline)) {
-    bodies.f[b] = force;
-    bodies.t[b] = torque;
+    if (!kick || !driftNext) {
+      bodies.f[b] = force;
+      bodies.t[b] = torque;
+    }
     if (!kick) return;
     const BodyConstants k = constantsOf(b);  // a copy: the kick's stores could alias a reference
-    halfKick(b, dt, k);
+    halfKick(b, dt, k, force, torque);
     updateSpin(b, k);
     if (unstable(b) && (t.unstable == none || static_cast<std::int64_t>(b) < t.unstable))
       t.unstable = static_cast<std::int64_t>(b);
-    if (driftNext) t.moved = driftBody(b, next, k) || t.moved;
+    if (driftNext) t.moved = driftBody(b, next, k, force, torque) || t.moved;
   };
   // Every term on body b in a fixed order: gravity, each sphere's walls and row pairs (the column
   // slots come when it finishes).

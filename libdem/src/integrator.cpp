@@ -24,7 +24,7 @@ bool World::Impl::driftAndPlace() {
   const std::vector<std::uint32_t>& blocks = bodyBlocks(parts);
   std::vector<std::uint8_t> moved(parts, 0);  // per block: a sphere left its skin
   // The threads' body blocks of the force pass (forces.cpp), for the same cache locality.
-  auto drift = [&](std::size_t b) { return driftBody(b, step, constantsOf(b)); };
+  auto drift = [&](std::size_t b) { return driftBody(b, step, constantsOf(b), bodies.f[b], bodies.t[b]); };
   if (parts == 1) {
     bool far = false;
     for (std::size_t b = 0; b < nb; ++b) far = drift(b) || far;

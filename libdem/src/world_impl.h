@@ -207,8 +207,10 @@ struct World::Impl {
   };
   DriftStep driftStep(std::int64_t stepIndex) const;  // body_drift.h
   /// One body's drift for the step `d` (body_drift.h); true: one of its spheres left its skin.
-  /// `k` is constantsOf(b), looked up once by the caller for the kick and the drift.
-  [[gnu::always_inline]] inline bool driftBody(std::size_t b, const DriftStep& d, const BodyConstants& k);
+  /// `k` is constantsOf(b), looked up once by the caller for the kick and the drift; force and
+  /// torque are the body's current ones (bodies.f and bodies.t, or still in registers).
+  [[gnu::always_inline]] inline bool driftBody(std::size_t b, const DriftStep& d, const BodyConstants& k,
+                                               const Eigen::Vector3d& force, const Eigen::Vector3d& torque);
   void moveWalls() {
     for (Wall& w : walls) w.point += dt * w.velocity;
   }
@@ -249,9 +251,10 @@ struct World::Impl {
   std::size_t sphereBegin(std::size_t b) const { return b < bodies.size() ? bodies.firstSphere[b] : spheres.size(); }
   void guard(std::int64_t unstableBody) const;  // instability check; throws with the reason
   void resizeWallHistory();
-  void halfKick(std::size_t b, double h, const BodyConstants& k) {
-    bodies.v[b] += (0.5 * h * k.invMass) * bodies.f[b];
-    bodies.L[b] += (0.5 * h) * bodies.t[b];
+  void halfKick(std::size_t b, double h, const BodyConstants& k, const Eigen::Vector3d& force,
+                const Eigen::Vector3d& torque) {
+    bodies.v[b] += (0.5 * h * k.invMass) * force;
+    bodies.L[b] += (0.5 * h) * torque;
   }
   /// Body b moves faster than maxSpeed or its state is not finite: a finite, bounded v keeps x
   /// finite, and a NaN or overflowing ω fails the second test. The kick flags the body with it.
