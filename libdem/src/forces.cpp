@@ -50,7 +50,7 @@ double World::Impl::pairContacts(std::size_t i, std::int64_t& touching, Eigen::V
         pairs.touching[p] = 0;
         pairs.colTouching[pairs.pairCol[p]] = 0;
         pairs.history[p] = {};
-        if (m.rolling == contact::Rolling::typeC) pairs.rollingSpring[p].setZero();
+        if (rollingSprings()) pairs.rollingSpring[p].setZero();
       }
       continue;
     }
@@ -93,9 +93,8 @@ double World::Impl::pairContacts(std::size_t i, std::int64_t& touching, Eigen::V
       const double li = spheresOnly ? ai * ai : armI.squaredNorm(), lj = spheresOnly ? aj * aj : armJ.squaredNorm();
       c.rollingInertia = 1 / (1 / (ki.minInertia + ki.mass * li) + 1 / (kj.minInertia + kj.mass * lj));
     }
-    const contact::Result r =
-        contact::contactForce(m, materials.pair(mi, spheres.material[j]), c, pairs.history[p],
-                              m.rolling == contact::Rolling::typeC ? &pairs.rollingSpring[p] : nullptr, step);
+    const contact::Result r = contact::contactForce(m, materials.pair(mi, spheres.material[j]), c, pairs.history[p],
+                                                    rollingSprings() ? &pairs.rollingSpring[p] : nullptr, step);
     const std::uint32_t k = pairs.pairCol[p];
     if (!pairs.touching[p]) {
       pairs.touching[p] = 1;
@@ -151,7 +150,7 @@ double World::Impl::wallContacts(std::size_t s, std::int64_t& touching, Eigen::V
       if (wallTouching[slot]) {
         wallTouching[slot] = 0;
         wallHistory[slot] = {};
-        if (model.rolling == contact::Rolling::typeC) wallRollingSpring[slot].setZero();
+        if (rollingSprings()) wallRollingSpring[slot].setZero();
       }
       continue;
     }
@@ -178,7 +177,7 @@ double World::Impl::wallContacts(std::size_t s, std::int64_t& touching, Eigen::V
     }
     const contact::Result r =
         contact::contactForce(model, materials.pair(spheres.material[s], wall.material), c, wallHistory[slot],
-                              model.rolling == contact::Rolling::typeC ? &wallRollingSpring[slot] : nullptr, dt);
+                              rollingSprings() ? &wallRollingSpring[slot] : nullptr, dt);
     wallTouching[slot] = 1;
     ++touching;
     force += r.force;

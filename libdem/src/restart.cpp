@@ -113,9 +113,10 @@ WorldDef readDef(Reader& r) {
   return d;
 }
 
-// The contact histories: tangential springs, then the rolling springs (type C only).
-void histories(Writer& w, const std::vector<contact::History>& tangential,
-               const std::vector<Eigen::Vector3d>& rolling) {
+// The contact histories: tangential springs, then the rolling springs (type C only; `typeC` is
+// what the reader checks them against).
+void histories(Writer& w, const std::vector<contact::History>& tangential, const std::vector<Eigen::Vector3d>& rolling,
+               bool /*typeC*/) {
   w.vec(tangential), w.vec(rolling);
 }
 
@@ -138,19 +139,6 @@ void histories(Reader& r, std::vector<contact::History>& tangential, std::vector
   r.vec(tangential), r.vec(rolling);
   if (rolling.size() != (typeC ? tangential.size() : 0))
     throw std::runtime_error("restart file " + r.path + ": rolling spring history does not match the contact model");
-}
-
-void histories(Writer& w, const World::Impl& s) {
-  histories(w, s.pairs.history, s.pairs.rollingSpring);
-}
-void histories(Reader& r, World::Impl& s) {
-  histories(r, s.pairs.history, s.pairs.rollingSpring, s.rollingSprings());
-}
-void wallHistories(Writer& w, const World::Impl& s) {
-  histories(w, s.wallHistory, s.wallRollingSpring);
-}
-void wallHistories(Reader& r, World::Impl& s) {
-  histories(r, s.wallHistory, s.wallRollingSpring, s.rollingSprings());
 }
 
 // The pairs' R* and m*: one array of both (RST4), two arrays in RST3.
@@ -177,12 +165,12 @@ void dynamicState(Io& io, S& w) {
   io.vec(w.bodies.f), io.vec(w.bodies.t), io.vec(w.bodies.q), io.vec(w.bodies.rot);
   io.vec(w.spheres.x), io.vec(w.spheres.xRef);
   io.vec(w.pairs.rowStart), io.vec(w.pairs.j);
-  histories(io, w);
+  histories(io, w.pairs.history, w.pairs.rollingSpring, w.rollingSprings());
   reducedPairs(io, w.pairs.reduced);
   io.vec(w.pairs.touching);
   io.vec(w.pairs.colStart), io.vec(w.pairs.pairCol), io.vec(w.pairs.colResult), io.vec(w.pairs.colTouching),
       io.vec(w.pairs.firstColumnRow);
-  wallHistories(io, w);
+  histories(io, w.wallHistory, w.wallRollingSpring, w.rollingSprings());
   io.vec(w.wallTouching);
   io.vec(w.bodyId), io.vec(w.bodySlot), io.vec(w.sphereId), io.vec(w.sphereSlot), io.pod(w.rebuildsSinceSort);
 }

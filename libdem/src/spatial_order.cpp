@@ -77,7 +77,6 @@ bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell) {
   permute(bodies.q, bodyFrom);
   permute(bodies.spin, bodyFrom);
   permute(bodies.rot, bodyFrom);
-  std::vector<double> d;
   std::vector<std::uint32_t> u;
   for (auto* a : {&bodies.type, &bodies.sphereCount, &bodyId}) permute(*a, bodyFrom, u);
   for (std::uint32_t b = 0, first = 0; b < nb; ++b) {
@@ -87,6 +86,7 @@ bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell) {
   for (std::size_t k = 0; k < nb; ++k) bodySlot[bodyId[k]] = static_cast<std::uint32_t>(k);
 
   for (auto* a : {&spheres.x, &spheres.offset, &spheres.xRef}) permute(*a, sphereFrom, v3);
+  std::vector<double> d;
   for (auto* a : {&spheres.r, &spheres.invR}) permute(*a, sphereFrom, d);
   for (auto* a : {&spheres.body, &sphereId}) permute(*a, sphereFrom, u);
   for (std::uint32_t& b : spheres.body) b = bodyTo[b];

@@ -63,7 +63,8 @@ ClumpTypeId World::addClumpType(const ClumpShape& shape, MaterialId material) {
   t.shape = shape;
   t.material = material;
   const double density = w.materials.material(material).density;
-  if (shape.radii.size() == 1 && shape.centres.size() == 1) {
+  const bool isotropic = shape.radii.size() == 1 && shape.centres.size() == 1;
+  if (isotropic) {
     // A single sphere: exact values.
     const double r = shape.radii[0];
     if (!(r > 0)) throw std::invalid_argument("addClumpType: sphere radius must be > 0, got " + std::to_string(r));
@@ -72,7 +73,6 @@ ClumpTypeId World::addClumpType(const ClumpShape& shape, MaterialId material) {
     t.mass.centreOfMass = shape.centres[0];
     t.mass.principalMoments.setConstant(0.4 * t.mass.mass * r * r);
     t.mass.inertia = t.mass.principalMoments.asDiagonal();
-    t.isotropic = true;
   } else {
     t.mass = computeMassProperties(shape, density);
   }
@@ -84,7 +84,7 @@ ClumpTypeId World::addClumpType(const ClumpShape& shape, MaterialId material) {
   k.invMass = 1 / t.mass.mass;
   k.invInertia = t.mass.principalMoments.cwiseInverse();
   k.minInertia = t.mass.principalMoments.minCoeff();
-  k.isotropic = t.isotropic;
+  k.isotropic = isotropic;
   w.typeConstants.push_back(k);
   w.types.push_back(std::move(t));
   return static_cast<ClumpTypeId>(w.types.size() - 1);

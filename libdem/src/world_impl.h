@@ -23,7 +23,6 @@ struct ClumpType {
   MassProperties mass;
   Eigen::Quaterniond principal;          ///< principal frame → template frame
   std::vector<Eigen::Vector3d> offsets;  ///< sphere centres relative to the COM, principal frame
-  bool isotropic = false;                ///< all principal moments equal (a single sphere)
 };
 
 /// What every body of one clump type shares, in a table of a few entries (it stays in L1) read

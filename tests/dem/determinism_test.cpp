@@ -76,7 +76,8 @@ TEST_CASE("dem determinism: advance(n) gives the bits of n calls of step()") {
 
 TEST_CASE("dem determinism: after advance(n) every body's force is that of the last step, as after n steps") {
   // Within a batch the kicks take the forces from registers; the batch stores them where it ends.
-  dem::World stepped = dem::makeBoxBed(gasBed(1, 5));
+  const dem::BedDef def = gasBed(1, 5);
+  dem::World stepped = dem::makeBoxBed(def);
   dem::World advanced = dem::makeBoxBed(gasBed(2, 5));
   for (int k = 0; k < 1500; ++k) stepped.step();
   advanced.advance(1500);
@@ -84,7 +85,7 @@ TEST_CASE("dem determinism: after advance(n) every body's force is that of the l
   std::size_t same = 0, notGravityOnly = 0;
   for (std::size_t b = 0; b < stepped.bodyCount(); ++b) {
     same += advanced.bodyForce(b) == stepped.bodyForce(b);
-    notGravityOnly += stepped.bodyForce(b) != stepped.bodyMass(b) * Eigen::Vector3d(0, 0, -9.81);
+    notGravityOnly += stepped.bodyForce(b) != stepped.bodyMass(b) * def.world.gravity;
   }
   CHECK(same == stepped.bodyCount());
   CHECK(notGravityOnly > 0);  // some bodies touch something, so a stale force would show
