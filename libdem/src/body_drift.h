@@ -27,6 +27,22 @@ inline void rotateAbout(int k, double h, Eigen::Quaterniond& q, Eigen::Vector3d&
   q = q * r;
 }
 
+// A single sphere's orientation after a drift by h at the constant ω = L / I: one exact rotation by
+// |ω| h about ω̂ (WorldDef::sphereOrientation; no force depends on it).
+inline Eigen::Quaterniond rotateSingleSphere(const Eigen::Quaterniond& q, double h, const Eigen::Vector3d& w,
+                                             bool renormalise) {
+  const Eigen::Vector3d halfAngle = 0.5 * h * w;
+  const CosSinc cs = cosSinc(halfAngle.squaredNorm());
+  Eigen::Quaterniond r;
+  r.w() = cs.cos;
+  r.vec() = cs.sinc * halfAngle;
+  Eigen::Quaterniond turned = r * q;
+  // r is a unit quaternion to rounding: renormalising every 256 steps keeps |q| − 1 at rounding
+  // level and takes a square root and a division out of this path.
+  if (renormalise) turned.normalize();
+  return turned;
+}
+
 }  // namespace drift_detail
 
 inline World::Impl::DriftStep World::Impl::driftStep(std::int64_t stepIndex) const {
@@ -42,28 +58,19 @@ inline bool World::Impl::driftBody(std::size_t b, const DriftStep& d, const Body
   const Eigen::Vector3d x = bodies.x[b] + h * bodies.v[b];
   bodies.x[b] = x;
   const Eigen::Vector3d& invI = constants.invInertia;
-  Eigen::Quaterniond q = bodies.q[b];
   const std::uint32_t s0 = bodies.firstSphere[b];
   if (constants.isotropic) {
-    // ω = L / I is constant over the drift: one exact rotation by |ω| h about ω̂. A single
-    // sphere sits at its centre of mass, so neither its position nor the physics depends on
-    // the orientation, and its rotation matrix is not kept (world_impl.h).
+    // A single sphere sits at its centre of mass, so neither its position nor the physics depends
+    // on the orientation: its rotation matrix is not kept (world_impl.h), and the orientation
+    // itself only on request.
     const Eigen::Vector3d w = bodies.L[b] * invI[0];
-    const Eigen::Vector3d halfAngle = 0.5 * h * w;
-    const CosSinc cs = cosSinc(halfAngle.squaredNorm());
-    Eigen::Quaterniond r;
-    r.w() = cs.cos;
-    r.vec() = cs.sinc * halfAngle;
-    q = r * q;
-    // r is a unit quaternion to rounding: renormalising every 256 steps keeps |q| − 1 at
-    // rounding level and takes a square root and a division out of this path.
-    if (d.renormalise) q.normalize();
-    bodies.q[b] = q;
+    if (def.sphereOrientation) bodies.q[b] = drift_detail::rotateSingleSphere(bodies.q[b], h, w, d.renormalise);
     bodies.w[b] = w;
     updateSpinRate(b);
     spheres.x[s0] = x;
     return (x - spheres.xRef[s0]).squaredNorm() > d.limit;
   }
+  Eigen::Quaterniond q = bodies.q[b];
   Eigen::Vector3d lBody = bodies.rot[b].transpose() * bodies.L[b];
   drift_detail::rotateAbout(0, 0.5 * h, q, lBody, invI);
   drift_detail::rotateAbout(1, 0.5 * h, q, lBody, invI);

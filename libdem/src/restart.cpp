@@ -15,12 +15,13 @@ namespace dem {
 
 namespace {
 
-// The last character is the format's version: a change to the saved state bumps it. RST4 stores
-// the type C rolling springs apart from the tangential ones (none for the other models) and a
-// pair's R* and m* together; RST3, still read, stored both springs in one 48-byte history per pair
-// and wall slot, and R* and m* in two arrays.
-constexpr char kMagic[16] = "REPOSE-DEM-RST4";
-constexpr char kPreviousVersion = '3';
+// The last character is the format's version: a change to the saved state bumps it. RST5 adds
+// WorldDef::sphereOrientation to the definition. RST4, still read, stores the type C rolling
+// springs apart from the tangential ones (none for the other models) and a pair's R* and m*
+// together; RST3, still read, stored both springs in one 48-byte history per pair and wall slot,
+// and R* and m* in two arrays. Both were written by builds that integrated every orientation.
+constexpr char kMagic[16] = "REPOSE-DEM-RST5";
+constexpr char kOldestVersion = '3';
 constexpr std::size_t kMagicStem = 14;  // "REPOSE-DEM-RST"
 
 // Raw bytes of plain value types (doubles, Eigen fixed-size vectors, small structs of them): the
@@ -46,7 +47,8 @@ struct Writer {
 struct Reader {
   std::istream& in;
   const std::string& path;
-  bool rst3 = false;  ///< the file is format RST3
+  int version = 5;  ///< the file's format, RST3 to RST5
+  bool rst3() const { return version == 3; }
   void check() const {
     if (!in) throw std::runtime_error("restart file " + path + ": truncated or unreadable");
   }
@@ -92,6 +94,7 @@ void writeDef(Writer& w, const WorldDef& d) {
   w.pod(d.reorderEvery);
   w.pod(d.maxOverlapFraction);
   w.pod(d.maxSpeed);
+  w.pod(static_cast<std::uint8_t>(d.sphereOrientation));
 }
 
 WorldDef readDef(Reader& r) {
@@ -110,6 +113,7 @@ WorldDef readDef(Reader& r) {
   d.reorderEvery = r.pod<int>();
   d.maxOverlapFraction = r.pod<double>();
   d.maxSpeed = r.pod<double>();
+  d.sphereOrientation = r.version < 5 || r.pod<std::uint8_t>() != 0;
   return d;
 }
 
@@ -122,7 +126,7 @@ void histories(Writer& w, const std::vector<contact::History>& tangential, const
 
 void histories(Reader& r, std::vector<contact::History>& tangential, std::vector<Eigen::Vector3d>& rolling,
                bool typeC) {
-  if (r.rst3) {
+  if (r.rst3()) {
     struct Rst3History {
       Eigen::Vector3d spring, rollingSpring;
     };
@@ -141,12 +145,12 @@ void histories(Reader& r, std::vector<contact::History>& tangential, std::vector
     throw std::runtime_error("restart file " + r.path + ": rolling spring history does not match the contact model");
 }
 
-// The pairs' R* and m*: one array of both (RST4), two arrays in RST3.
+// The pairs' R* and m*: one array of both (since RST4), two arrays in RST3.
 void reducedPairs(Writer& w, const std::vector<PairList::Reduced>& reduced) {
   w.vec(reduced);
 }
 void reducedPairs(Reader& r, std::vector<PairList::Reduced>& reduced) {
-  if (!r.rst3) {
+  if (!r.rst3()) {
     r.vec(reduced);
     return;
   }
@@ -214,12 +218,12 @@ World World::loadRestart(const std::string& path) {
   in.read(magic, sizeof magic);
   if (!in || std::memcmp(magic, kMagic, kMagicStem) != 0)
     throw std::runtime_error("restart file " + path + ": not a Repose DEM restart file (bad magic)");
-  r.rst3 = magic[kMagicStem] == kPreviousVersion && magic[kMagicStem + 1] == '\0';
-  if (!r.rst3 && std::memcmp(magic, kMagic, sizeof kMagic) != 0)
+  const char version = magic[kMagicStem];
+  if (version < kOldestVersion || version > kMagic[kMagicStem] || magic[kMagicStem + 1] != '\0')
     throw RestartFormatError("restart file " + path + ": written by another version of Repose (format " +
-                             std::string(magic + kMagicStem - 3, 4) + ", this build reads " +
-                             std::string(kMagic + kMagicStem - 3, 4) + " and RST" + kPreviousVersion +
-                             "); rerun from the start");
+                             std::string(magic + kMagicStem - 3, 4) + ", this build reads RST" + kOldestVersion +
+                             " to " + std::string(kMagic + kMagicStem - 3, 4) + "); rerun from the start");
+  r.version = version - '0';
   World world(readDef(r));
   const auto nm = r.pod<std::uint64_t>();
   for (std::uint64_t a = 0; a < nm; ++a) world.addMaterial(r.pod<MaterialDef>());

@@ -62,7 +62,7 @@ TEST_CASE("dem restart: a file from another format version is rejected as such, 
     f.seekp(14);
     f.put('2');  // the format version before the contact-pass change
   }
-  CHECK_THROWS_WITH_AS(dem::World::loadRestart(path), doctest::Contains("format RST2, this build reads RST4 and RST3"),
+  CHECK_THROWS_WITH_AS(dem::World::loadRestart(path), doctest::Contains("format RST2, this build reads RST3 to RST5"),
                        std::runtime_error);
   std::remove(path.c_str());
 }
@@ -77,7 +77,8 @@ TEST_CASE("dem restart: a format RST3 file of the previous version resumes with 
   CHECK(old.contactCount() == 40);
   // The digest covers the tangential and the rolling springs of every contact, as in RST3.
   CHECK(old.stateHash() == 0x5c59ecdad8bbb760ull);
-  // Saved again (RST4) and resumed, it continues as the world read from RST3 does.
+  CHECK(old.definition().sphereOrientation);  // its writer integrated every orientation
+  // Saved again (RST5) and resumed, it continues as the world read from RST3 does.
   const std::string path = tempPath("repose_dem_restart_from_rst3.bin");
   old.saveRestart(path);
   dem::World resaved = dem::World::loadRestart(path);
@@ -104,4 +105,25 @@ TEST_CASE("dem restart: a world saved before its first step resumes exactly too"
   }
   CHECK(resumed.stateHash() == world.stateHash());
   std::remove(path.c_str());
+}
+
+TEST_CASE("dem restart: single spheres resume with their orientation integrated or not, as saved") {
+  for (const bool sphereOrientation : {false, true}) {
+    dem::BedDef def;
+    def.bodies = 60;
+    def.initialSpeed = 2.0;
+    def.spacing = 1.02;
+    def.world.contact.rolling = "type_a";
+    def.world.sphereOrientation = sphereOrientation;
+    dem::World world = dem::makeBoxBed(def);
+    world.advance(400);
+    const std::string path = tempPath("repose_dem_restart_orientation.bin");
+    world.saveRestart(path);
+    dem::World resumed = dem::World::loadRestart(path);
+    CHECK(resumed.definition().sphereOrientation == sphereOrientation);
+    world.advance(600);
+    resumed.advance(600);
+    CHECK(resumed.stateHash() == world.stateHash());  // the hash covers the orientations
+    std::remove(path.c_str());
+  }
 }

@@ -1,10 +1,12 @@
 // World API: input checks, contact model names, the instability guard, moving walls, outputs.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <doctest/doctest.h>
 
@@ -210,4 +212,55 @@ TEST_CASE("dem output: VTK series writes spheres, walls and a pvd listing every 
   CHECK(vtp.find("Name=\"velocity\"") != std::string::npos);
   CHECK(vtp.find("Name=\"clump\"") != std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("dem world: a single sphere's orientation is integrated only on request, and nothing else reads it") {
+  dem::BedDef bed;
+  bed.bodies = 300;
+  bed.radius = 2e-3;
+  bed.spacing = 1.02;
+  bed.initialSpeed = 3.0;  // a granular gas: the spheres collide and spin up
+  bed.world.contact.rolling = "type_a";
+  auto run = [&](bool sphereOrientation, std::vector<Eigen::Quaterniond>& before) {
+    bed.world.sphereOrientation = sphereOrientation;
+    dem::World w = dem::makeBoxBed(bed);
+    before.clear();
+    for (std::size_t b = 0; b < w.bodyCount(); ++b) before.push_back(w.bodyPose(b).orientation);
+    w.advance(700);
+    w.step();  // both paths of the drift: within advance and on its own
+    w.advance(700);
+    return w;
+  };
+  std::vector<Eigen::Quaterniond> startOff, startOn;
+  const dem::World off = run(false, startOff), on = run(true, startOn);
+  REQUIRE(off.bodyCount() == on.bodyCount());
+  double turned = 0, spin = 0;
+  for (std::size_t b = 0; b < off.bodyCount(); ++b) {
+    CHECK(off.bodyCentreOfMass(b) == on.bodyCentreOfMass(b));  // bit for bit
+    CHECK(off.bodyVelocity(b) == on.bodyVelocity(b));
+    CHECK(off.bodyAngularVelocity(b) == on.bodyAngularVelocity(b));
+    CHECK(off.bodyPose(b).orientation.coeffs() == startOff[b].coeffs());
+    turned = std::max(turned, on.bodyPose(b).orientation.angularDistance(startOn[b]));
+    spin = std::max(spin, on.bodyAngularVelocity(b).norm());
+  }
+  CHECK(spin > 1);       // rad/s: the gas did spin the spheres up
+  CHECK(turned > 1e-3);  // rad: and with sphereOrientation they turned
+}
+
+TEST_CASE("dem world: with sphereOrientation a freely spinning sphere turns by its spin times the time") {
+  dem::WorldDef def;
+  def.gravity.setZero();
+  def.sphereOrientation = true;
+  dem::World w(def);
+  const auto m = w.addMaterial({8.4e6, 0.35, 461.5});
+  const auto t = w.addClumpType({{Eigen::Vector3d::Zero()}, {3e-3}}, m);
+  const Eigen::Vector3d omega(3, -4, 12);  // |ω| = 13 rad/s
+  dem::ClumpInit init;
+  init.angularVelocity = omega;
+  const auto b = w.addClump(t, init);
+  w.advance(10000);
+  w.step();
+  const Eigen::Quaterniond expected(Eigen::AngleAxisd(omega.norm() * w.time(), omega.normalized()));
+  CHECK(w.bodyPose(b).orientation.angularDistance(expected) < 1e-9);
+  CHECK(w.bodyAngularVelocity(b).isApprox(omega, 1e-15));
 }

@@ -50,6 +50,10 @@ struct WorldDef {
   int reorderEvery = 8;  ///< Spatial re-sort of the bodies in memory every N list rebuilds (0: never), > = 0.
   double maxOverlapFraction = 0.25;  ///< Guard: overlap / smaller radius beyond this stops the run.
   double maxSpeed = 100;             ///< Guard: a body faster than this [m/s] stops the run.
+  /// Integrate the orientation of single-sphere bodies. No force or position depends on it, so it
+  /// is off by default, as in LIGGGHTS' atom_style sphere: a single sphere then keeps the
+  /// orientation it was created with (bodyPose), while its spin ω is integrated as always.
+  bool sphereOrientation = false;
 };
 
 /// Position and orientation of a clump's own (template) frame in the world.
