@@ -91,6 +91,21 @@ TEST_CASE("dem restart: a format RST3 file of the previous version resumes with 
   std::remove(path.c_str());
 }
 
+// tests/data/dem/rst4_single_spheres.restart: 60 single spheres (BedDef, r 3 mm, spacing 1.02,
+// initial speed 2 m/s, rolling type A) after advance(1500), 15 touching pairs, written in format
+// RST4 by libdem at 5a5e2f2, which printed its stateHash 2da31810870ce5d3 and, after advance(500)
+// more, 0724ce49bb41dd3d. That build integrated every orientation.
+TEST_CASE("dem restart: a format RST4 file of single spheres goes on as its writer did, orientations included") {
+  const std::string rst4 = std::string(REPOSE_TEST_DATA_DIR) + "/dem/rst4_single_spheres.restart";
+  dem::World old = dem::World::loadRestart(rst4);
+  CHECK(old.stepCount() == 1500);
+  CHECK(old.contactCount() == 15);
+  CHECK(old.stateHash() == 0x2da31810870ce5d3ull);
+  CHECK(old.definition().sphereOrientation);
+  old.advance(500);
+  CHECK(old.stateHash() == 0x0724ce49bb41dd3dull);
+}
+
 TEST_CASE("dem restart: a world saved before its first step resumes exactly too") {
   dem::BedDef def;
   def.bodies = 40;
