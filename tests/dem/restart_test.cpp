@@ -1,4 +1,5 @@
 // A run saved to a restart file and resumed continues bit for bit.
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,18 @@ namespace {
 
 std::string tempPath(const std::string& name) {
   return (std::filesystem::temp_directory_path() / name).string();
+}
+
+// A restart file of an earlier format in tests/data/dem, checked against what its writer printed:
+// the step count, the touching pairs and the digest, and that it resumes with every orientation
+// integrated, as its writer did.
+dem::World loadOldRestart(const std::string& name, std::int64_t steps, std::size_t contacts, std::uint64_t digest) {
+  dem::World old = dem::World::loadRestart(std::string(REPOSE_TEST_DATA_DIR) + "/dem/" + name);
+  CHECK(old.stepCount() == steps);
+  CHECK(old.contactCount() == contacts);
+  CHECK(old.stateHash() == digest);
+  CHECK(old.definition().sphereOrientation);
+  return old;
 }
 
 }  // namespace
@@ -71,13 +84,8 @@ TEST_CASE("dem restart: a file from another format version is rejected as such, 
 // initial speed 0.5 m/s, rolling type C) after 11,619 steps, 40 touching pairs, written in format
 // RST3 by libdem at 3f7627c, which printed its stateHash 5c59ecdad8bbb760.
 TEST_CASE("dem restart: a format RST3 file of the previous version resumes with its rolling springs") {
-  const std::string rst3 = std::string(REPOSE_TEST_DATA_DIR) + "/dem/rst3_type_c.restart";
-  dem::World old = dem::World::loadRestart(rst3);
-  CHECK(old.stepCount() == 11619);
-  CHECK(old.contactCount() == 40);
   // The digest covers the tangential and the rolling springs of every contact, as in RST3.
-  CHECK(old.stateHash() == 0x5c59ecdad8bbb760ull);
-  CHECK(old.definition().sphereOrientation);  // its writer integrated every orientation
+  dem::World old = loadOldRestart("rst3_type_c.restart", 11619, 40, 0x5c59ecdad8bbb760ull);
   // Saved again (RST5) and resumed, it continues as the world read from RST3 does.
   const std::string path = tempPath("repose_dem_restart_from_rst3.bin");
   old.saveRestart(path);
@@ -96,12 +104,7 @@ TEST_CASE("dem restart: a format RST3 file of the previous version resumes with 
 // RST4 by libdem at 5a5e2f2, which printed its stateHash 2da31810870ce5d3 and, after advance(500)
 // more, 0724ce49bb41dd3d. That build integrated every orientation.
 TEST_CASE("dem restart: a format RST4 file of single spheres goes on as its writer did, orientations included") {
-  const std::string rst4 = std::string(REPOSE_TEST_DATA_DIR) + "/dem/rst4_single_spheres.restart";
-  dem::World old = dem::World::loadRestart(rst4);
-  CHECK(old.stepCount() == 1500);
-  CHECK(old.contactCount() == 15);
-  CHECK(old.stateHash() == 0x2da31810870ce5d3ull);
-  CHECK(old.definition().sphereOrientation);
+  dem::World old = loadOldRestart("rst4_single_spheres.restart", 1500, 15, 0x2da31810870ce5d3ull);
   old.advance(500);
   CHECK(old.stateHash() == 0x0724ce49bb41dd3dull);
 }
