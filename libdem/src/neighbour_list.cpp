@@ -63,24 +63,39 @@ void World::Impl::buildList() {
     for (std::size_t s = 0; s < n; ++s) cellSphere[fill[sphereCell[s]]++] = static_cast<std::uint32_t>(s);
   }
 
-  // Visits the candidate partners j > i of sphere i (other bodies, within the cut-off).
-  auto forEachPartner = [&](std::size_t i, auto&& visit) {
+  // Appends the partners j > i of sphere i (other bodies, within the cut-off) to `row`, in cell
+  // order. The test of a candidate decides only whether the next write is kept, not whether it
+  // happens: the three conditions are data the branch predictor cannot learn, and the branchy
+  // form of this loop ran at about one instruction per cycle.
+  auto appendPartners = [&](std::size_t i, std::vector<std::uint32_t>& row) {
     const Eigen::Vector3d& xi = spheres.x[i];
     const long cx = coord(xi, 0), cy = coord(xi, 1), cz = coord(xi, 2);
     const std::uint32_t bi = spheres.body[i];
     const double ri = spheres.r[i] + skin;
+    std::uint32_t ranges[9][2];
+    std::size_t nRanges = 0, candidates = 0;
     for (long z = std::max(0L, cz - 1); z <= std::min(dims[2] - 1, cz + 1); ++z)
       for (long y = std::max(0L, cy - 1); y <= std::min(dims[1] - 1, cy + 1); ++y) {
-        const long row = (z * dims[1] + y) * dims[0];
-        const std::uint32_t begin = cellStart[row + std::max(0L, cx - 1)];
-        const std::uint32_t end = cellStart[row + std::min(dims[0] - 1, cx + 1) + 1];
-        for (std::uint32_t k = begin; k < end; ++k) {
-          const std::uint32_t j = cellSphere[k];
-          if (j <= i || spheres.body[j] == bi) continue;
-          const double cut = ri + spheres.r[j];
-          if ((spheres.x[j] - xi).squaredNorm() < cut * cut) visit(j);
-        }
+        const long cells = (z * dims[1] + y) * dims[0];
+        const std::uint32_t begin = cellStart[cells + std::max(0L, cx - 1)];
+        const std::uint32_t end = cellStart[cells + std::min(dims[0] - 1, cx + 1) + 1];
+        ranges[nRanges][0] = begin, ranges[nRanges][1] = end;
+        ++nRanges;
+        candidates += end - begin;
       }
+    const std::size_t start = row.size();
+    row.resize(start + candidates);
+    std::uint32_t* out = row.data() + start;
+    std::size_t kept = 0;
+    for (std::size_t r = 0; r < nRanges; ++r)
+      for (std::uint32_t k = ranges[r][0]; k < ranges[r][1]; ++k) {
+        const std::uint32_t j = cellSphere[k];
+        const double cut = ri + spheres.r[j];
+        const bool partner = (j > i) & (spheres.body[j] != bi) & ((spheres.x[j] - xi).squaredNorm() < cut * cut);
+        out[kept] = j;
+        kept += partner;
+      }
+    row.resize(start + kept);
   };
 
   // One search pass: each thread collects the rows of a contiguous block of spheres into its
@@ -98,7 +113,7 @@ void World::Impl::buildList() {
     buffer.clear();
     for (std::size_t i = lo; i < hi; ++i) {
       const std::size_t begin = buffer.size();
-      forEachPartner(i, [&buffer](std::uint32_t j) { buffer.push_back(j); });
+      appendPartners(i, buffer);
       std::sort(buffer.begin() + static_cast<std::ptrdiff_t>(begin), buffer.end());
       pairs.rowStart[i + 1] = static_cast<std::uint32_t>(buffer.size() - begin);
     }
