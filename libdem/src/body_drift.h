@@ -46,8 +46,8 @@ inline Eigen::Quaterniond rotateSingleSphere(const Eigen::Quaterniond& q, double
 }  // namespace drift_detail
 
 inline World::Impl::DriftStep World::Impl::driftStep(std::int64_t stepIndex) const {
-  // (skin / 2)²: a sphere moved that far needs a new list. The quaternions of single spheres are
-  // renormalised every 256th step.
+  // (skin / 2)²: a sphere moved that far needs a new list. The quaternions of single spheres, where
+  // they are integrated (WorldDef::sphereOrientation), are renormalised every 256th step.
   return {dt, 0.25 * skin * skin, (stepIndex & 255) == 0};
 }
 

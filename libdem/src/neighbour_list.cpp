@@ -76,9 +76,9 @@ void World::Impl::buildList() {
     std::size_t nRanges = 0, candidates = 0;
     for (long z = std::max(0L, cz - 1); z <= std::min(dims[2] - 1, cz + 1); ++z)
       for (long y = std::max(0L, cy - 1); y <= std::min(dims[1] - 1, cy + 1); ++y) {
-        const long cells = (z * dims[1] + y) * dims[0];
-        const std::uint32_t begin = cellStart[cells + std::max(0L, cx - 1)];
-        const std::uint32_t end = cellStart[cells + std::min(dims[0] - 1, cx + 1) + 1];
+        const long cellRow = (z * dims[1] + y) * dims[0];
+        const std::uint32_t begin = cellStart[cellRow + std::max(0L, cx - 1)];
+        const std::uint32_t end = cellStart[cellRow + std::min(dims[0] - 1, cx + 1) + 1];
         ranges[nRanges][0] = begin, ranges[nRanges][1] = end;
         ++nRanges;
         candidates += end - begin;
@@ -137,10 +137,10 @@ void World::Impl::buildList() {
         o = oldPairs.rowStart[i];
         oEnd = oldPairs.rowStart[i + 1];
       }
+      const double ri = spheres.r[i], mi = constantsOf(spheres.body[i]).mass;
       for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p) {
         const std::uint32_t j = pairs.j[p];
-        const double ri = spheres.r[i], rj = spheres.r[j];
-        const double mi = constantsOf(spheres.body[i]).mass, mj = constantsOf(spheres.body[j]).mass;
+        const double rj = spheres.r[j], mj = constantsOf(spheres.body[j]).mass;
         pairs.reduced[p] = {ri * rj / (ri + rj), mi * mj / (mi + mj)};
         while (o < oEnd && oldPairs.j[o] < j) ++o;
         if (o < oEnd && oldPairs.j[o] == j && oldPairs.touching[o]) {

@@ -54,7 +54,7 @@ struct Bodies {
     double rate = 0, invRate = 0;
   };
   std::vector<SpinRate> spin;
-  std::vector<Eigen::Quaterniond> q;  ///< principal frame → world
+  std::vector<Eigen::Quaterniond> q;  ///< principal frame → world; single spheres: see WorldDef::sphereOrientation
   std::vector<Eigen::Matrix3d> rot;   ///< rotation matrix of q; not kept for isotropic bodies
   std::vector<std::uint32_t> type;    ///< clump type: mass and inertia in World::Impl::typeConstants
   std::vector<std::uint32_t> firstSphere, sphereCount;
