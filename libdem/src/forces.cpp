@@ -293,7 +293,7 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
     const clock::time_point blockBegin = clock::now();
     clock::duration waited{};
     Tally t;  // accumulated locally, stored once
-    std::vector<std::uint32_t>& deferred = deferredBodies[k];
+    std::vector<std::uint32_t>& deferred = deferredBodies[k].value;
     deferred.clear();
     // Feeders first, finished last: their columns may come from any row of the block.
     for (const std::uint32_t b : feeders[k]) {

@@ -109,7 +109,7 @@ void World::Impl::buildList() {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t lo = n * t / team, hi = n * (t + 1) / team;
-    std::vector<std::uint32_t>& buffer = rowScratch[t];
+    std::vector<std::uint32_t>& buffer = rowScratch[t].value;
     buffer.clear();
     for (std::size_t i = lo; i < hi; ++i) {
       const std::size_t begin = buffer.size();

@@ -101,6 +101,15 @@ struct PairList {
   std::size_t size() const { return j.size(); }
 };
 
+/// One thread's object in a cache line of its own. Per-thread vectors side by side in one array
+/// share a line between their ends, and each append by one thread would send it to the other
+/// core: two such lists in the list build and the contact pass cost the 2-thread clump lift about
+/// 7 % (docs/PERFORMANCE.md).
+template <class T>
+struct alignas(64) OwnCacheLine {
+  T value;
+};
+
 /// Tells the core that this is a spin-wait loop (x86 `pause`), which frees the pipeline for the
 /// other hardware thread and avoids the memory-order flush when the loop ends.
 inline void cpuRelax() {
@@ -166,7 +175,8 @@ struct World::Impl {
   std::vector<std::uint8_t> wallTouching;          ///< same layout: the contact is active
   std::size_t wallStride = 0;                      ///< walls in the wallHistory layout
   std::vector<std::uint32_t> cellStart, cellSphere, sphereCell, rowCount;  // neighbour search scratch
-  std::vector<std::vector<std::uint32_t>> rowScratch;                      // per-thread rows of the list build
+  /// Per thread: the rows of the list build (grown twice per sphere of the search).
+  std::vector<OwnCacheLine<std::vector<std::uint32_t>>> rowScratch;
   // Public numbering (order added) against storage slots, changed by the spatial re-sort.
   std::vector<std::uint32_t> bodyId, bodySlot, sphereId, sphereSlot;  ///< slot → id, id → slot
   std::int64_t rebuildsSinceSort = 0;
@@ -175,7 +185,8 @@ struct World::Impl {
   /// spent on it since the last one (waits excluded). The cost estimate misses what the other
   /// core's cache adds to a block's boundary bodies; the measured rates correct the shares.
   std::vector<double> blockShare, blockSeconds;
-  std::vector<std::vector<std::uint32_t>> deferredBodies;  ///< per block: bodies finished after the block's others
+  /// Per block: the bodies finished after the block's others (appended to in every step).
+  std::vector<OwnCacheLine<std::vector<std::uint32_t>>> deferredBodies;
   /// Per block: the bodies whose rows write columns of a higher block (forces.cpp), and per body
   /// whether it is one.
   std::vector<std::vector<std::uint32_t>> feeders;
