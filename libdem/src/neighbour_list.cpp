@@ -63,11 +63,12 @@ void World::Impl::buildList() {
     for (std::size_t s = 0; s < n; ++s) cellSphere[fill[sphereCell[s]]++] = static_cast<std::uint32_t>(s);
   }
 
-  // Appends the partners j > i of sphere i (other bodies, within the cut-off) to `row`, in cell
-  // order. The test of a candidate decides only whether the next write is kept, not whether it
-  // happens: the three conditions are data the branch predictor cannot learn, and the branchy
-  // form of this loop ran at about one instruction per cycle.
-  auto appendPartners = [&](std::size_t i, std::vector<std::uint32_t>& row) {
+  // Writes the partners j > i of sphere i (other bodies, within the cut-off) into `row` from
+  // `used` on, in cell order, and returns the new end. The test of a candidate decides only
+  // whether the next write is kept, not whether it happens: the three conditions are data the
+  // branch predictor cannot learn, and the branchy form of this loop ran at about one
+  // instruction per cycle. The row only ever grows, so a candidate's slot is not zeroed first.
+  auto appendPartners = [&](std::size_t i, std::vector<std::uint32_t>& row, std::size_t used) {
     const Eigen::Vector3d& xi = spheres.x[i];
     const long cx = coord(xi, 0), cy = coord(xi, 1), cz = coord(xi, 2);
     const std::uint32_t bi = spheres.body[i];
@@ -83,9 +84,8 @@ void World::Impl::buildList() {
         ++nRanges;
         candidates += end - begin;
       }
-    const std::size_t start = row.size();
-    row.resize(start + candidates);
-    std::uint32_t* out = row.data() + start;
+    if (row.size() < used + candidates) row.resize(used + candidates);
+    std::uint32_t* out = row.data() + used;
     std::size_t kept = 0;
     for (std::size_t r = 0; r < nRanges; ++r)
       for (std::uint32_t k = ranges[r][0]; k < ranges[r][1]; ++k) {
@@ -95,7 +95,7 @@ void World::Impl::buildList() {
         out[kept] = j;
         kept += partner;
       }
-    row.resize(start + kept);
+    return used + kept;
   };
 
   // One search pass: each thread collects the rows of a contiguous block of spheres into its
@@ -110,12 +110,13 @@ void World::Impl::buildList() {
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t lo = n * t / team, hi = n * (t + 1) / team;
     std::vector<std::uint32_t>& buffer = rowScratch[t].value;
-    buffer.clear();
+    std::size_t used = 0;  // the thread's rows: buffer[0, used)
     for (std::size_t i = lo; i < hi; ++i) {
-      const std::size_t begin = buffer.size();
-      appendPartners(i, buffer);
-      std::sort(buffer.begin() + static_cast<std::ptrdiff_t>(begin), buffer.end());
-      pairs.rowStart[i + 1] = static_cast<std::uint32_t>(buffer.size() - begin);
+      const std::size_t begin = used;
+      used = appendPartners(i, buffer, used);
+      std::sort(buffer.begin() + static_cast<std::ptrdiff_t>(begin),
+                buffer.begin() + static_cast<std::ptrdiff_t>(used));
+      pairs.rowStart[i + 1] = static_cast<std::uint32_t>(used - begin);
     }
 #pragma omp barrier
 #pragma omp single
@@ -128,7 +129,9 @@ void World::Impl::buildList() {
       pairs.reduced.resize(total);
       pairs.touching.resize(total);
     }
-    if (hi > lo) std::copy(buffer.begin(), buffer.end(), pairs.j.begin() + pairs.rowStart[lo]);
+    if (hi > lo)
+      std::copy(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(used),
+                pairs.j.begin() + pairs.rowStart[lo]);
     const bool rolling = rollingSprings();
     for (std::size_t i = lo; i < hi; ++i) {
       // Carry the history of pairs that were in the old list (both rows sorted: a merge).

@@ -175,7 +175,7 @@ struct World::Impl {
   std::vector<std::uint8_t> wallTouching;          ///< same layout: the contact is active
   std::size_t wallStride = 0;                      ///< walls in the wallHistory layout
   std::vector<std::uint32_t> cellStart, cellSphere, sphereCell, rowCount;  // neighbour search scratch
-  /// Per thread: the rows of the list build (grown twice per sphere of the search).
+  /// Per thread: the rows of the list build (only ever grown, the rows in use counted apart).
   std::vector<OwnCacheLine<std::vector<std::uint32_t>>> rowScratch;
   // Public numbering (order added) against storage slots, changed by the spatial re-sort.
   std::vector<std::uint32_t> bodyId, bodySlot, sphereId, sphereSlot;  ///< slot → id, id → slot
