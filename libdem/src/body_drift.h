@@ -51,6 +51,33 @@ inline World::Impl::DriftStep World::Impl::driftStep(std::int64_t stepIndex) con
   return {dt, 0.25 * skin * skin, (stepIndex & 255) == 0};
 }
 
+inline bool World::Impl::kickAndDriftSphere(std::size_t b, const DriftStep& d, const BodyConstants& k,
+                                            const Eigen::Vector3d& force, const Eigen::Vector3d& torque,
+                                            bool& unstableBody) {
+  // halfKick, updateSpin, unstable and driftBody's isotropic branch, operation for operation (the
+  // same bits), on local copies: stored through vectors of doubles, v, L and ω would otherwise be
+  // stored and reloaded between them.
+  const double invI = k.invInertia[0];
+  Eigen::Vector3d v = bodies.v[b] + (0.5 * dt * k.invMass) * force;
+  Eigen::Vector3d L = bodies.L[b] + (0.5 * dt) * torque;
+  const Eigen::Vector3d wKicked = L * invI;
+  unstableBody = !(v.squaredNorm() <= def.maxSpeed * def.maxSpeed) || !(wKicked.squaredNorm() < 1e300);
+  v += (0.5 * d.h * k.invMass) * force;
+  L += (0.5 * d.h) * torque;
+  const Eigen::Vector3d x = bodies.x[b] + d.h * v;
+  const Eigen::Vector3d w = L * invI;
+  if (def.sphereOrientation) bodies.q[b] = drift_detail::rotateSingleSphere(bodies.q[b], d.h, w, d.renormalise);
+  bodies.v[b] = v;
+  bodies.L[b] = L;
+  bodies.x[b] = x;
+  bodies.w[b] = w;
+  const double rate = w.norm();
+  bodies.spin[b] = {rate, rate > 0 ? 1 / rate : 0};
+  const std::uint32_t s = bodies.firstSphere[b];
+  spheres.x[s] = x;
+  return (x - spheres.xRef[s]).squaredNorm() > d.limit;
+}
+
 inline bool World::Impl::driftBody(std::size_t b, const DriftStep& d, const BodyConstants& constants,
                                    const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
   const double h = d.h;

@@ -269,6 +269,14 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
     }
     if (!kick) return;
     const BodyConstants k = constantsOf(b);  // a copy: the kick's stores could alias a reference
+    if (driftNext && k.isotropic) {
+      bool unstableBody = false;
+      const bool far = kickAndDriftSphere(b, next, k, force, torque, unstableBody);
+      if (unstableBody && (t.unstable == none || static_cast<std::int64_t>(b) < t.unstable))
+        t.unstable = static_cast<std::int64_t>(b);
+      t.moved = far || t.moved;
+      return;
+    }
     halfKick(b, dt, k, force, torque);
     updateSpin(b, k);
     if (unstable(b) && (t.unstable == none || static_cast<std::int64_t>(b) < t.unstable))

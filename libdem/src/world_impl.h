@@ -221,6 +221,12 @@ struct World::Impl {
   /// torque are the body's current ones (bodies.f and bodies.t, or still in registers).
   [[gnu::always_inline]] inline bool driftBody(std::size_t b, const DriftStep& d, const BodyConstants& k,
                                                const Eigen::Vector3d& force, const Eigen::Vector3d& torque);
+  /// For a single sphere (k.isotropic) within World::advance: the step's second half kick, the
+  /// unstable test, and driftBody into the step `d`, in one (body_drift.h). True: the sphere left
+  /// its skin; `unstableBody`: unstable(b) after the kick.
+  [[gnu::always_inline]] inline bool kickAndDriftSphere(std::size_t b, const DriftStep& d, const BodyConstants& k,
+                                                        const Eigen::Vector3d& force, const Eigen::Vector3d& torque,
+                                                        bool& unstableBody);
   void moveWalls() {
     for (Wall& w : walls) w.point += dt * w.velocity;
   }
