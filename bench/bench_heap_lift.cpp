@@ -15,7 +15,8 @@
 // --ceiling (with --interleave: after each chunk on T threads, bench/host_ceiling.h's fp kernel,
 // which shares no data, runs about 0.05 s on 1 thread and then on T: the host's ceiling for any
 // T-thread speedup in the same minutes, printed next to the lift's; its time is left out of the
-// lift's wall and CPU seconds).
+// lift's wall and CPU seconds), --tangential (WorldDef contact.tangential: "mindlin", the default,
+// or "mindlin_projected", the spring update of LIGGGHTS' tangential_model history).
 // Plain argument parsing: this is a benchmark driver, not a repose subcommand.
 
 #include <omp.h>
@@ -48,7 +49,7 @@ constexpr double restitution = 0.41, staticFriction = 0.4, rollingFriction = 0.0
 constexpr double cylinderRadius = 0.035, cylinderHeight = 0.21, liftSpeed = 0.5;
 
 struct Options {
-  std::string caseName, dump, templ, compareDump;
+  std::string caseName, dump, templ, compareDump, tangential = "mindlin";
   int threads = 1;
   long parallelThreshold = -1;  // -1: libdem's default
   long interleave = 0;          // steps per chunk of alternating thread counts; 0: off
@@ -59,8 +60,11 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  std::map<std::string, std::string*> text{
-      {"--case", &o.caseName}, {"--dump", &o.dump}, {"--template", &o.templ}, {"--compare-dump", &o.compareDump}};
+  std::map<std::string, std::string*> text{{"--case", &o.caseName},
+                                           {"--dump", &o.dump},
+                                           {"--template", &o.templ},
+                                           {"--compare-dump", &o.compareDump},
+                                           {"--tangential", &o.tangential}};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -149,6 +153,7 @@ dem::World build(const Options& o, const std::vector<bench::DumpSphere>& packing
   dem::WorldDef def;
   def.timeStep = dt;
   def.threads = o.threads;
+  def.contact.tangential = o.tangential;
   if (o.parallelThreshold >= 0) def.parallelThreshold = static_cast<std::size_t>(o.parallelThreshold);
   dem::World world(def);
   const dem::MaterialId seed = world.addMaterial({seedShearModulus, seedPoisson, seedDensity});
@@ -270,17 +275,19 @@ int run(const Options& o) {
   auto perStep = [&p](std::int64_t total) { return static_cast<double>(total) / static_cast<double>(p.steps); };
   if (o.json) {
     std::printf(
-        "{\"case\": \"%s\", \"threads\": %d, \"spheres\": %zu, \"bodies\": %zu, \"time_step_s\": %.6e, \"steps\": %ld, "
+        "{\"case\": \"%s\", \"tangential\": \"%s\", \"threads\": %d, \"spheres\": %zu, \"bodies\": %zu, "
+        "\"time_step_s\": %.6e, \"steps\": %ld, "
         "\"wall_s\": %.3f, \"cpu_s\": %.3f, "
         "\"sphere_steps_per_s\": %.4e, \"profile_s\": {\"integrate\": %.3f, \"neighbours\": %.3f, \"contacts\": %.3f, "
         "\"gather\": %.3f}, "
         "\"list_rebuilds\": %lld, \"contacts_per_sphere\": %.3f, \"per_step\": {\"listed_pairs\": %.0f, "
         "\"pair_contacts\": %.0f, \"wall_contacts\": %.0f}, \"pose_fit_rms_m\": %.2e, \"state_digest\": \"%016llx\", "
         "\"interleaved\": %s, \"repose_heap\": %s, \"liggghts_heap\": %s}\n",
-        o.caseName.c_str(), o.threads, world.sphereCount(), world.bodyCount(), dt, steps, wall, cpu, rate, p.integrate,
-        p.neighbours, p.contacts, p.gather, static_cast<long long>(p.listRebuilds), contactSum / contactSamples / n,
-        perStep(p.pairsListed), perStep(p.pairContacts), perStep(p.wallContacts), worstFit,
-        static_cast<unsigned long long>(digest), interleaved.c_str(), summaryJson(mine).c_str(), theirs.c_str());
+        o.caseName.c_str(), o.tangential.c_str(), o.threads, world.sphereCount(), world.bodyCount(), dt, steps, wall,
+        cpu, rate, p.integrate, p.neighbours, p.contacts, p.gather, static_cast<long long>(p.listRebuilds),
+        contactSum / contactSamples / n, perStep(p.pairsListed), perStep(p.pairContacts), perStep(p.wallContacts),
+        worstFit, static_cast<unsigned long long>(digest), interleaved.c_str(), summaryJson(mine).c_str(),
+        theirs.c_str());
   } else {
     std::printf("case %s, %d thread(s): %zu spheres in %zu bodies, dt %.4e s, %ld steps\n", o.caseName.c_str(),
                 o.threads, world.sphereCount(), world.bodyCount(), dt, steps);

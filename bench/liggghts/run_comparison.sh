@@ -15,6 +15,9 @@
 #   bench/liggghts/run_comparison.sh [--runs 3] [--build-dir build-bench] [--work-dir DIR]
 #                                    [--lift-s 0.5] [--skip-install] [--skip-scaling]
 #                                    [--reuse-fill]   (keep case 1's settled packing from an earlier run in --work-dir)
+#                                    [--tangential mindlin|mindlin_projected]   (Repose's spring update; the
+#                                     second is LIGGGHTS' own: the spring's normal part dropped, its length
+#                                     not restored; docs/PERFORMANCE.md)
 #
 # On a machine shared with other work, set OMP_WAIT_POLICY=passive: spinning OpenMP threads
 # whose partner waits for a core make the 2-thread runs many times slower (docs/PERFORMANCE.md).
@@ -29,6 +32,7 @@ lift_s=0.5
 install=1
 scaling=1
 reuse_fill=0
+tangential=mindlin
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --runs) runs=$2; shift 2 ;;
@@ -38,6 +42,7 @@ while [[ $# -gt 0 ]]; do
     --skip-install) install=0; shift ;;
     --skip-scaling) scaling=0; shift ;;
     --reuse-fill) reuse_fill=1; shift ;;
+    --tangential) tangential=$2; shift 2 ;;
     *) echo "run_comparison.sh: error: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
@@ -57,6 +62,7 @@ fi
 
 echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(free -g | awk '/Mem:/{print $2}') GiB"
 echo "== $(liggghts -log none -h 2>/dev/null | head -1)"
+echo "== Repose tangential model: $tangential"
 echo "== load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
@@ -89,10 +95,10 @@ for run in $(seq 1 "$runs"); do
   read -r n steps < <(atoms_steps "spheres_lift_$run.log")
   record spheres "$n" "$steps" "$(loop_time "spheres_lift_$run.log")" "$(lift_cpu)"
   for t in 1 2; do
-    "$build/bench/bench_heap_lift" --case spheres --dump spheres_settled.dump --compare-dump spheres_final.dump \
+    "$build/bench/bench_heap_lift" --tangential "$tangential" --case spheres --dump spheres_settled.dump --compare-dump spheres_final.dump \
       --threads "$t" --lift-s "$lift_s" --json | sed 's/^{/{"code": "repose", /' >> "$results"
   done
-  "$build/bench/bench_heap_lift" --case spheres --dump spheres_settled.dump --threads 2 --interleave 2000 \
+  "$build/bench/bench_heap_lift" --tangential "$tangential" --case spheres --dump spheres_settled.dump --threads 2 --interleave 2000 \
     --lift-s "$lift_s" --json | sed 's/^{/{"code": "repose-interleaved", /' >> "$results"
 
   liggghts -in in.clumps -var stl cylinder.stl -var template seed10.multisphere -var out clumps -var settle_s 0.8 -var lift_s "$lift_s" \
@@ -100,10 +106,10 @@ for run in $(seq 1 "$runs"); do
   read -r n steps < <(atoms_steps "clumps_$run.log")
   record clumps "$n" "$steps" "$(loop_time "clumps_$run.log")" "$(lift_cpu)"
   for t in 1 2; do
-    "$build/bench/bench_heap_lift" --case clumps --dump clumps_settled.dump --template seed10.multisphere \
+    "$build/bench/bench_heap_lift" --tangential "$tangential" --case clumps --dump clumps_settled.dump --template seed10.multisphere \
       --compare-dump clumps_final.dump --threads "$t" --lift-s "$lift_s" --json | sed 's/^{/{"code": "repose", /' >> "$results"
   done
-  "$build/bench/bench_heap_lift" --case clumps --dump clumps_settled.dump --template seed10.multisphere --threads 2 \
+  "$build/bench/bench_heap_lift" --tangential "$tangential" --case clumps --dump clumps_settled.dump --template seed10.multisphere --threads 2 \
     --interleave 2000 --ceiling --lift-s "$lift_s" --json | sed 's/^{/{"code": "repose-interleaved", /' >> "$results"
   # What the host gives two threads of any code in these minutes (no shared data at all).
   "$build/bench/bench_host_ceiling" --rounds 15 --slice-ms 150 --json |

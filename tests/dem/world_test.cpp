@@ -33,7 +33,8 @@ TEST_CASE("dem world: an unknown contact sub-model name throws and lists the val
                        std::invalid_argument);
   def = {};
   def.contact.tangential = "hooke";
-  CHECK_THROWS_WITH_AS(dem::World{def}, doctest::Contains("valid: \"mindlin\", \"none\""), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(dem::World{def}, doctest::Contains("valid: \"mindlin\", \"mindlin_projected\", \"none\""),
+                       std::invalid_argument);
 }
 
 TEST_CASE("dem world: non-physical materials and pairs are rejected with the value") {
@@ -263,4 +264,45 @@ TEST_CASE("dem world: with sphereOrientation a freely spinning sphere turns by i
   const Eigen::Quaterniond expected(Eigen::AngleAxisd(omega.norm() * w.time(), omega.normalized()));
   CHECK(w.bodyPose(b).orientation.angularDistance(expected) < 1e-9);
   CHECK(w.bodyAngularVelocity(b).isApprox(omega, 1e-15));
+}
+
+// The two spring updates differ only where the contact normal turns: on a plane the normal part
+// that mindlin_projected drops is rounding, and it must give the same bounce as mindlin.
+TEST_CASE("dem world: mindlin_projected bounces off a plane as mindlin does, and a restart keeps it") {
+  auto bounce = [](const std::string& tangential) {
+    dem::WorldDef def;
+    def.contact.tangential = tangential;
+    def.contact.rolling = "none";
+    def.gravity.setZero();
+    dem::World w(def);
+    const auto seed = w.addMaterial({8.4e6, 0.35, 461.5}), steel = w.addMaterial({8.2e10, 0.28, 7850});
+    w.setPairProperties(seed, steel, {0.49, 0.4, 0.05});
+    const auto t = w.addClumpType({{Eigen::Vector3d::Zero()}, {3e-3}}, seed);
+    w.addPlane({Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1), steel});
+    // Oblique enough to stick for part of the impact and slide for the rest.
+    w.addClump(t, dem::ClumpInit{dem::Pose{Eigen::Vector3d(0, 0, 3.05e-3)}, Eigen::Vector3d(0.2, 0.1, -1.0)});
+    w.advance(3000);
+    return w;
+  };
+  const dem::World rotated = bounce("mindlin"), projected = bounce("mindlin_projected");
+  REQUIRE(rotated.bodyVelocity(0).z() > 0.1);         // it has left the plane
+  CHECK(rotated.bodyAngularVelocity(0).norm() > 10);  // rad/s: friction spun it up
+  CHECK((projected.bodyVelocity(0) - rotated.bodyVelocity(0)).norm() < 1e-9 * rotated.bodyVelocity(0).norm());
+  CHECK((projected.bodyAngularVelocity(0) - rotated.bodyAngularVelocity(0)).norm() <
+        1e-9 * rotated.bodyAngularVelocity(0).norm());
+
+  dem::BedDef bed;
+  bed.bodies = 60;
+  bed.initialSpeed = 1.0;
+  bed.world.contact.tangential = "mindlin_projected";
+  dem::World world = dem::makeBoxBed(bed);
+  world.advance(500);
+  const std::string path = (std::filesystem::temp_directory_path() / "repose_dem_projected.restart").string();
+  world.saveRestart(path);
+  dem::World resumed = dem::World::loadRestart(path);
+  std::remove(path.c_str());
+  CHECK(resumed.definition().contact.tangential == "mindlin_projected");
+  world.advance(300);
+  resumed.advance(300);
+  CHECK(resumed.stateHash() == world.stateHash());
 }

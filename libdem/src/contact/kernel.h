@@ -61,8 +61,11 @@ struct Result {
   const double fn = hz.force + cn * vn;
   const double fnLimit = std::max(fn, 0.0);  // Coulomb and rolling limits use the compressive part
   Result r{-fn * c.n, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  if (m.tangential == Tangential::mindlin) {
-    projectToTangentPlane(h.spring, c.n);
+  if (m.tangential != Tangential::none) {
+    if (m.tangential == Tangential::mindlin)
+      projectToTangentPlane(h.spring, c.n);
+    else
+      dropNormalPart(h.spring, c.n);
     const Eigen::Vector3d vt = c.vRel - vn * c.n;
     const double st = 8 * p.gStar * a;  // mindlinStiffness
     const double ct = dampingCoefficientScaled(p.beta, p.sqrt8GStar, dampingScale);

@@ -21,6 +21,14 @@ inline void projectToTangentPlane(Eigen::Vector3d& spring, const Eigen::Vector3d
   if (after > 0) spring *= std::sqrt(before / after);
 }
 
+/// The stored tangential spring's component along the new normal dropped, its length not restored
+/// (LIGGGHTS' tangential_model history, "rotate shear displacements"): a square root and a division
+/// less per contact than projectToTangentPlane; the spring loses the part of its length that the
+/// frame's turn in one step moves out of the plane, O(|Δn|²) per step.
+inline void dropNormalPart(Eigen::Vector3d& spring, const Eigen::Vector3d& n) {
+  spring -= spring.dot(n) * n;
+}
+
 /// No-slip Mindlin spring with history and Coulomb limit. `spring` is δt, the accumulated
 /// tangential displacement of i relative to j; vt the tangential relative velocity of i's contact
 /// point. Returns the tangential force on i: F_t = −S_t δt − c_t v_t; when |F_t| exceeds

@@ -31,6 +31,7 @@ Model parseModel(const ContactModelDef& def) {
                               std::pair{std::string_view("none"), Damping::none}});
   m.tangential = pick("tangential", def.tangential,
                       std::array{std::pair{std::string_view("mindlin"), Tangential::mindlin},
+                                 std::pair{std::string_view("mindlin_projected"), Tangential::mindlinProjected},
                                  std::pair{std::string_view("none"), Tangential::none}});
   m.rolling = pick("rolling", def.rolling,
                    std::array{std::pair{std::string_view("none"), Rolling::none},

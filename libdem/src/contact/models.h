@@ -6,7 +6,9 @@ namespace dem::contact {
 
 enum class Normal { hertz };
 enum class Damping { none, restitution };
-enum class Tangential { none, mindlin };
+/// mindlin: the spring turned into the new tangent plane at its length; mindlinProjected: its
+/// normal part dropped, as LIGGGHTS' tangential_model history does (contact/mindlin.h).
+enum class Tangential { none, mindlin, mindlinProjected };
 enum class Rolling { none, typeA, typeC };
 
 /// The contact law as parsed sub-model choices: the force loop branches on these enums (no

@@ -33,9 +33,12 @@ struct PairDef {
 struct ContactModelDef {
   std::string normal = "hertz";         ///< "hertz"
   std::string damping = "restitution";  ///< "restitution" (DESIGN.md) or "none"
-  std::string tangential = "mindlin";   ///< "mindlin" (no-slip, with history, Coulomb limit) or "none"
-  std::string rolling = "type_a";       ///< "none", "type_a" (EDEM constant torque), "type_c" (Ai et al. 2011)
-  double rollingDampingRatio = 0.3;     ///< Type C only: rolling viscous damping ratio η_r, in [0, 1].
+  /// "mindlin" (no-slip, with history, Coulomb limit; the spring turned with the contact frame at
+  /// its length), "mindlin_projected" (the same, the spring's normal part dropped as in LIGGGHTS)
+  /// or "none".
+  std::string tangential = "mindlin";
+  std::string rolling = "type_a";    ///< "none", "type_a" (EDEM constant torque), "type_c" (Ai et al. 2011)
+  double rollingDampingRatio = 0.3;  ///< Type C only: rolling viscous damping ratio η_r, in [0, 1].
 };
 
 /// The world: gravity, time step, contact model, numerical safeguards.
