@@ -259,7 +259,10 @@ struct World::Impl {
   [[gnu::always_inline]] inline double pairContacts(std::size_t sphere, std::int64_t& touching, Eigen::Vector3d& force,
                                                     Eigen::Vector3d& torque);
   /// Adds the column slots of body b's spheres (their share of lower spheres' row contacts).
-  void addColumns(std::size_t body, Eigen::Vector3d& force, Eigen::Vector3d& torque) const;
+  /// Inlined into the contact pass: as a call, the body's force and torque went through memory
+  /// on their way to the kick (about 2 % of the sphere lift, docs/PERFORMANCE.md).
+  [[gnu::always_inline]] inline void addColumns(std::size_t body, Eigen::Vector3d& force,
+                                                Eigen::Vector3d& torque) const;
   /// Body blocks for `parts` threads (recomputed when the bodies or the thread count changed).
   const std::vector<std::uint32_t>& bodyBlocks(std::size_t parts);
   void partitionBodies(std::size_t parts);
