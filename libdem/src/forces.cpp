@@ -290,7 +290,7 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
     torque.setZero();
     const std::uint32_t s0 = bodies.firstSphere[b], s1 = s0 + bodies.sphereCount[b];
     for (std::uint32_t s = s0; s < s1; ++s) {
-      t.worstWall = std::max(t.worstWall, wallContacts(s, t.walls, force, torque));
+      if (wallNear[s]) t.worstWall = std::max(t.worstWall, wallContacts(s, t.walls, force, torque));
       t.worstPair = std::max(t.worstPair, pairContacts(s, t.pairs, force, torque));
     }
   };

@@ -177,6 +177,7 @@ void World::Impl::buildList() {
   findColumnRows();
   std::copy(spheres.x.begin(), spheres.x.end(), spheres.xRef.begin());
   listValid = true;
+  findWallNear();
   partitionBodies(parallel() ? static_cast<std::size_t>(threads()) : 1);
 }
 
@@ -190,6 +191,45 @@ void World::Impl::findColumnRows() {
       pairs.firstColumnRow[b] = std::min(pairs.firstColumnRow[b], row);
       pairs.lastColumnRow[b] = std::max(pairs.lastColumnRow[b], row);
     }
+}
+
+bool World::Impl::wallsMovedOn() const {
+  if (wallPointAtNear.size() != walls.size()) return true;
+  const double limit = 0.25 * skin * skin;
+  for (std::size_t k = 0; k < walls.size(); ++k)
+    if ((walls[k].point - wallPointAtNear[k]).squaredNorm() > limit) return true;
+  return false;
+}
+
+void World::Impl::findWallNear() {
+  // Until the next list build a sphere stays within half the skin of xRef, and until the next
+  // call a wall within half the skin of where it is now: a sphere whose gap to every wall is
+  // larger than the skin cannot touch one before then.
+  const std::size_t n = spheres.size(), nw = walls.size();
+  const double margin = skin;
+  wallNear.assign(n, 0);
+  for (std::size_t s = 0; s < n; ++s) {
+    const Eigen::Vector3d& x = spheres.xRef[s];
+    const double r = spheres.r[s];
+    bool near = false;
+    for (std::size_t k = 0; k < nw && !near; ++k) {
+      const Wall& wall = walls[k];
+      near = wallTouching[s * wallStride + k] != 0;
+      if (wall.kind == WallKind::plane) {
+        near = near || (x - wall.point).dot(wall.normal) < r + margin;  // behind the plane too
+      } else {
+        // The inner face between the rims, as wallContacts tests it, widened by the margin.
+        const double z = x.z() - wall.point.z();
+        const double rho = std::hypot(x.x() - wall.point.x(), x.y() - wall.point.y());
+        near = near || (z >= -margin && z <= wall.height + margin && rho < wall.radius + margin &&
+                        rho > wall.radius - r - margin);
+      }
+    }
+    wallNear[s] = near;
+  }
+  wallPointAtNear.resize(nw);
+  for (std::size_t k = 0; k < nw; ++k) wallPointAtNear[k] = walls[k].point;
+  wallNearValid = true;
 }
 
 }  // namespace dem

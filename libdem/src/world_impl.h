@@ -174,6 +174,12 @@ struct World::Impl {
   std::vector<Eigen::Vector3d> wallRollingSpring;  ///< same layout, type C only (empty for other models)
   std::vector<std::uint8_t> wallTouching;          ///< same layout: the contact is active
   std::size_t wallStride = 0;                      ///< walls in the wallHistory layout
+  /// Per sphere: 1 if a wall may touch it before the sphere leaves its skin or a wall moves half
+  /// a skin from wallPointAtNear, else 0 and its wall tests are skipped (a Verlet list for the
+  /// walls, as LIGGGHTS keeps for its meshes). Found from xRef; not part of a restart.
+  std::vector<std::uint8_t> wallNear;
+  std::vector<Eigen::Vector3d> wallPointAtNear;  ///< each wall's point when wallNear was found
+  bool wallNearValid = false;
   std::vector<std::uint32_t> cellStart, cellSphere, sphereCell, rowCount;  // neighbour search scratch
   /// Per thread: the rows of the list build (only ever grown, the rows in use counted apart).
   std::vector<OwnCacheLine<std::vector<std::uint32_t>>> rowScratch;
@@ -229,9 +235,12 @@ struct World::Impl {
                                                         bool& unstableBody);
   void moveWalls() {
     for (Wall& w : walls) w.point += dt * w.velocity;
+    if (wallsMovedOn()) findWallNear();
   }
-  void buildList();       // cell grid and Verlet list, history carried over
-  void findColumnRows();  // PairList::firstColumnRow and lastColumnRow from the rows
+  void findWallNear();        // neighbour_list.cpp
+  bool wallsMovedOn() const;  // a wall is more than half the skin from wallPointAtNear
+  void buildList();           // cell grid and Verlet list, history carried over
+  void findColumnRows();      // PairList::firstColumnRow and lastColumnRow from the rows
   /// Puts bodies and spheres in Morton order of their cells (lo, cell: the grid) and renumbers
   /// the old list in oldPairs; false if the order was already right.
   bool reorderBodies(const Eigen::Vector3d& lo, double cell);

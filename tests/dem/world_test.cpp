@@ -306,3 +306,27 @@ TEST_CASE("dem world: mindlin_projected bounces off a plane as mindlin does, and
   resumed.advance(300);
   CHECK(resumed.stateHash() == world.stateHash());
 }
+
+// A sphere at rest never leaves its skin, so its list is never rebuilt: a wall that travels many
+// skins towards it must still find it (the walls' own Verlet list, neighbour_list.cpp).
+TEST_CASE("dem world: a plane and a cylinder that travel many skins still push a sphere at rest") {
+  auto pushed = [](bool cylinder) {
+    dem::WorldDef def;
+    def.gravity.setZero();
+    dem::World w(def);
+    const auto seed = w.addMaterial({8.4e6, 0.35, 461.5}), steel = w.addMaterial({8.2e10, 0.28, 7850});
+    w.setPairProperties(seed, steel, {0.5, 0.4, 0.0});
+    const auto t = w.addClumpType({{Eigen::Vector3d::Zero()}, {3e-3}}, seed);
+    w.addClump(t, dem::Pose{Eigen::Vector3d(0, 0, 0.01)});
+    if (cylinder)  // its inner face 10 mm from the sphere's centre, coming along +x
+      w.addCylinder({Eigen::Vector3d(0.01, 0, 0), 0.02, 0.02, steel, Eigen::Vector3d(0.5, 0, 0)});
+    else  // 10 mm below the sphere's centre, coming up
+      w.addPlane({Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1), steel, Eigen::Vector3d(0, 0, 0.5)});
+    w.runUntil([](const dem::World&) { return false; }, 0.03);
+    return w.bodyVelocity(0);
+  };
+  const Eigen::Vector3d byPlane = pushed(false), byCylinder = pushed(true);
+  CHECK(byPlane.z() > 0.5);  // m/s: bounced off the wall at 0.5 m/s, faster than the wall
+  CHECK(byCylinder.x() > 0.5);
+  CHECK(std::abs(byCylinder.y()) < 1e-9);  // pushed along the cylinder's motion only
+}
