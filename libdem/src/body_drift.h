@@ -51,19 +51,11 @@ inline World::Impl::DriftStep World::Impl::driftStep(std::int64_t stepIndex) con
   return {dt, 0.25 * skin * skin, (stepIndex & 255) == 0};
 }
 
-inline bool World::Impl::kickAndDriftSphere(std::size_t b, const DriftStep& d, const BodyConstants& k,
-                                            const Eigen::Vector3d& force, const Eigen::Vector3d& torque,
-                                            bool& unstableBody) {
-  // halfKick, updateSpin, unstable and driftBody's isotropic branch, operation for operation (the
-  // same bits), on local copies: stored through vectors of doubles, v, L and ω would otherwise be
-  // stored and reloaded between them.
-  const double invI = k.invInertia[0];
-  Eigen::Vector3d v = bodies.v[b] + (0.5 * dt * k.invMass) * force;
-  Eigen::Vector3d L = bodies.L[b] + (0.5 * dt) * torque;
-  const Eigen::Vector3d wKicked = L * invI;
-  unstableBody = !(v.squaredNorm() <= def.maxSpeed * def.maxSpeed) || !(wKicked.squaredNorm() < 1e300);
-  v += (0.5 * d.h * k.invMass) * force;
-  L += (0.5 * d.h) * torque;
+inline bool World::Impl::driftSphere(std::size_t b, const DriftStep& d, double invI, const Eigen::Vector3d& v,
+                                     const Eigen::Vector3d& L) {
+  // A single sphere sits at its centre of mass, so neither its position nor the physics depends on
+  // the orientation: its rotation matrix is not kept (world_impl.h), and the orientation itself
+  // only on request.
   const Eigen::Vector3d x = bodies.x[b] + d.h * v;
   const Eigen::Vector3d w = L * invI;
   if (def.sphereOrientation) bodies.q[b] = drift_detail::rotateSingleSphere(bodies.q[b], d.h, w, d.renormalise);
@@ -71,32 +63,38 @@ inline bool World::Impl::kickAndDriftSphere(std::size_t b, const DriftStep& d, c
   bodies.L[b] = L;
   bodies.x[b] = x;
   bodies.w[b] = w;
-  const double rate = w.norm();
-  bodies.spin[b] = {rate, rate > 0 ? 1 / rate : 0};
+  bodies.spin[b] = spinRate(w);
   const std::uint32_t s = bodies.firstSphere[b];
   spheres.x[s] = x;
   return (x - spheres.xRef[s]).squaredNorm() > d.limit;
 }
 
+inline bool World::Impl::kickAndDriftSphere(std::size_t b, const DriftStep& d, const BodyConstants& k,
+                                            const Eigen::Vector3d& force, const Eigen::Vector3d& torque,
+                                            bool& unstableBody) {
+  // halfKick, updateSpin, unstable and driftBody, operation for operation (the same bits), on
+  // local copies: stored through vectors of doubles, v, L and ω would otherwise be stored and
+  // reloaded between them.
+  const double invI = k.invInertia[0];
+  Eigen::Vector3d v = bodies.v[b] + (0.5 * dt * k.invMass) * force;
+  Eigen::Vector3d L = bodies.L[b] + (0.5 * dt) * torque;
+  unstableBody = unstable(v, L * invI);
+  v += (0.5 * d.h * k.invMass) * force;
+  L += (0.5 * d.h) * torque;
+  return driftSphere(b, d, invI, v, L);
+}
+
 inline bool World::Impl::driftBody(std::size_t b, const DriftStep& d, const BodyConstants& constants,
                                    const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
   const double h = d.h;
+  const Eigen::Vector3d& invI = constants.invInertia;
+  if (constants.isotropic)  // halfKick on local copies, then the drift
+    return driftSphere(b, d, invI[0], bodies.v[b] + (0.5 * h * constants.invMass) * force,
+                       bodies.L[b] + (0.5 * h) * torque);
   halfKick(b, h, constants, force, torque);
   const Eigen::Vector3d x = bodies.x[b] + h * bodies.v[b];
   bodies.x[b] = x;
-  const Eigen::Vector3d& invI = constants.invInertia;
   const std::uint32_t s0 = bodies.firstSphere[b];
-  if (constants.isotropic) {
-    // A single sphere sits at its centre of mass, so neither its position nor the physics depends
-    // on the orientation: its rotation matrix is not kept (world_impl.h), and the orientation
-    // itself only on request.
-    const Eigen::Vector3d w = bodies.L[b] * invI[0];
-    if (def.sphereOrientation) bodies.q[b] = drift_detail::rotateSingleSphere(bodies.q[b], h, w, d.renormalise);
-    bodies.w[b] = w;
-    updateSpinRate(b);
-    spheres.x[s0] = x;
-    return (x - spheres.xRef[s0]).squaredNorm() > d.limit;
-  }
   Eigen::Quaterniond q = bodies.q[b];
   Eigen::Vector3d lBody = bodies.rot[b].transpose() * bodies.L[b];
   drift_detail::rotateAbout(0, 0.5 * h, q, lBody, invI);

@@ -269,19 +269,17 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
     }
     if (!kick) return;
     const BodyConstants k = constantsOf(b);  // a copy: the kick's stores could alias a reference
+    bool unstableBody = false;
     if (driftNext && k.isotropic) {
-      bool unstableBody = false;
-      const bool far = kickAndDriftSphere(b, next, k, force, torque, unstableBody);
-      if (unstableBody && (t.unstable == none || static_cast<std::int64_t>(b) < t.unstable))
-        t.unstable = static_cast<std::int64_t>(b);
-      t.moved = far || t.moved;
-      return;
+      t.moved = kickAndDriftSphere(b, next, k, force, torque, unstableBody) || t.moved;
+    } else {
+      halfKick(b, dt, k, force, torque);
+      updateSpin(b, k);
+      unstableBody = unstable(b);
+      if (driftNext) t.moved = driftBody(b, next, k, force, torque) || t.moved;
     }
-    halfKick(b, dt, k, force, torque);
-    updateSpin(b, k);
-    if (unstable(b) && (t.unstable == none || static_cast<std::int64_t>(b) < t.unstable))
+    if (unstableBody && (t.unstable == none || static_cast<std::int64_t>(b) < t.unstable))
       t.unstable = static_cast<std::int64_t>(b);
-    if (driftNext) t.moved = driftBody(b, next, k, force, torque) || t.moved;
   };
   // Every term on body b in a fixed order: gravity, each sphere's walls and row pairs (the column
   // slots come when it finishes).

@@ -229,7 +229,6 @@ void World::Impl::findWallNear() {
   }
   wallPointAtNear.resize(nw);
   for (std::size_t k = 0; k < nw; ++k) wallPointAtNear[k] = walls[k].point;
-  wallNearValid = true;
 }
 
 }  // namespace dem

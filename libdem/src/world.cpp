@@ -475,7 +475,6 @@ void World::Impl::freezeTimeStep() {
 }
 
 void World::Impl::resizeWallHistory() {
-  wallNearValid = false;  // a new wall, or new spheres
   // Row-major by sphere, `wallStride` slots per sphere: new spheres append rows; a new wall
   // re-lays the rows out, keeping the history of the old walls.
   const std::size_t slots = spheres.size() * walls.size(), rollingSlots = rollingSprings() ? slots : 0;
@@ -506,7 +505,8 @@ void World::Impl::ensureReady() {
   invDt = 1 / dt;
   skin = def.skinFraction * maxRadius;
   if (!listValid) buildList();
-  if (!wallNearValid) findWallNear();  // a restart keeps the list but not wallNear
+  // A restart keeps the list but not wallNear; a new wall does not stale the list.
+  if (wallNear.size() != spheres.size() || wallsMovedOn()) findWallNear();
   if (!forcesValid) {
     for (std::size_t b = 0; b < bodies.size(); ++b) updateSpinRate(b);
     contactSteps(1, false);

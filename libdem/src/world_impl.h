@@ -179,7 +179,6 @@ struct World::Impl {
   /// walls, as LIGGGHTS keeps for its meshes). Found from xRef; not part of a restart.
   std::vector<std::uint8_t> wallNear;
   std::vector<Eigen::Vector3d> wallPointAtNear;  ///< each wall's point when wallNear was found
-  bool wallNearValid = false;
   std::vector<std::uint32_t> cellStart, cellSphere, sphereCell, rowCount;  // neighbour search scratch
   /// Per thread: the rows of the list build (only ever grown, the rows in use counted apart).
   std::vector<OwnCacheLine<std::vector<std::uint32_t>>> rowScratch;
@@ -230,6 +229,10 @@ struct World::Impl {
   /// For a single sphere (k.isotropic) within World::advance: the step's second half kick, the
   /// unstable test, and driftBody into the step `d`, in one (body_drift.h). True: the sphere left
   /// its skin; `unstableBody`: unstable(b) after the kick.
+  /// driftBody's branch for a single sphere, from its v and L after the half kick: everything else
+  /// it moves is stored once (body_drift.h).
+  [[gnu::always_inline]] inline bool driftSphere(std::size_t b, const DriftStep& d, double invI,
+                                                 const Eigen::Vector3d& v, const Eigen::Vector3d& L);
   [[gnu::always_inline]] inline bool kickAndDriftSphere(std::size_t b, const DriftStep& d, const BodyConstants& k,
                                                         const Eigen::Vector3d& force, const Eigen::Vector3d& torque,
                                                         bool& unstableBody);
@@ -238,7 +241,7 @@ struct World::Impl {
     if (wallsMovedOn()) findWallNear();
   }
   void findWallNear();        // neighbour_list.cpp
-  bool wallsMovedOn() const;  // a wall is more than half the skin from wallPointAtNear
+  bool wallsMovedOn() const;  // a wall is more than half the skin from wallPointAtNear, or new
   void buildList();           // cell grid and Verlet list, history carried over
   void findColumnRows();      // PairList::firstColumnRow and lastColumnRow from the rows
   /// Puts bodies and spheres in Morton order of their cells (lo, cell: the grid) and renumbers
@@ -286,8 +289,9 @@ struct World::Impl {
   }
   /// Body b moves faster than maxSpeed or its state is not finite: a finite, bounded v keeps x
   /// finite, and a NaN or overflowing ω fails the second test. The kick flags the body with it.
-  bool unstable(std::size_t b) const {
-    return !(bodies.v[b].squaredNorm() <= def.maxSpeed * def.maxSpeed) || !(bodies.w[b].squaredNorm() < 1e300);
+  bool unstable(std::size_t b) const { return unstable(bodies.v[b], bodies.w[b]); }
+  bool unstable(const Eigen::Vector3d& v, const Eigen::Vector3d& w) const {
+    return !(v.squaredNorm() <= def.maxSpeed * def.maxSpeed) || !(w.squaredNorm() < 1e300);
   }
   /// ω from L and the orientation (an isotropic body needs no rotation matrix).
   void updateSpin(std::size_t b, const BodyConstants& k) {
@@ -299,10 +303,11 @@ struct World::Impl {
     const Eigen::Matrix3d& rot = bodies.rot[b];
     bodies.w[b] = rot * (rot.transpose() * bodies.L[b]).cwiseProduct(invI);
   }
-  void updateSpinRate(std::size_t b) {
-    const double rate = bodies.w[b].norm();
-    bodies.spin[b] = {rate, rate > 0 ? 1 / rate : 0};
+  static Bodies::SpinRate spinRate(const Eigen::Vector3d& w) {
+    const double rate = w.norm();
+    return {rate, rate > 0 ? 1 / rate : 0};
   }
+  void updateSpinRate(std::size_t b) { bodies.spin[b] = spinRate(bodies.w[b]); }
   Eigen::Vector3d sphereVelocity(std::size_t s) const {
     const std::uint32_t b = spheres.body[s];
     return bodies.v[b] + bodies.w[b].cross(spheres.x[s] - bodies.x[b]);
