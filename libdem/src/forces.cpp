@@ -49,6 +49,7 @@ double World::Impl::pairContacts(std::size_t i, std::int64_t& touching, Eigen::V
       if (pairs.touching[p]) {
         pairs.touching[p] = 0;
         pairs.colTouching[pairs.pairCol[p]] = 0;
+        pairs.colResult[pairs.pairCol[p]] = {};  // j's body adds every column slot
         pairs.history[p] = {};
         if (rollingSprings()) pairs.rollingSpring[p].setZero();
       }
@@ -189,7 +190,6 @@ double World::Impl::wallContacts(std::size_t s, std::int64_t& touching, Eigen::V
 void World::Impl::addColumns(std::size_t b, Eigen::Vector3d& force, Eigen::Vector3d& torque) const {
   const std::uint32_t s0 = bodies.firstSphere[b], s1 = s0 + bodies.sphereCount[b];
   for (std::uint32_t k = pairs.colStart[s0]; k < pairs.colStart[s1]; ++k) {
-    if (!pairs.colTouching[k]) continue;
     force += pairs.colResult[k].force;
     torque += pairs.colResult[k].torque;
   }

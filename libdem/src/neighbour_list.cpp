@@ -165,7 +165,7 @@ void World::Impl::buildList() {
   for (std::size_t p = 0; p < total; ++p) ++pairs.colStart[pairs.j[p] + 1];
   for (std::size_t s = 0; s < n; ++s) pairs.colStart[s + 1] += pairs.colStart[s];
   pairs.pairCol.resize(total);
-  pairs.colResult.resize(total);
+  pairs.colResult.assign(total, {});
   pairs.colTouching.resize(total);
   rowCount.assign(pairs.colStart.begin(), pairs.colStart.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
@@ -220,7 +220,8 @@ void World::Impl::findWallNear() {
       } else {
         // The inner face between the rims, as wallContacts tests it, widened by the margin.
         const double z = x.z() - wall.point.z();
-        const double rho = std::hypot(x.x() - wall.point.x(), x.y() - wall.point.y());
+        const double dx = x.x() - wall.point.x(), dy = x.y() - wall.point.y();
+        const double rho = std::sqrt(dx * dx + dy * dy);  // std::hypot: a third of this function's time
         near = near || (z >= -margin && z <= wall.height + margin && rho < wall.radius + margin &&
                         rho > wall.radius - r - margin);
       }

@@ -270,6 +270,9 @@ World World::loadRestart(const std::string& path) {
        s.pairs.rollingSpring.size() != (s.rollingSprings() ? np : 0)))
     throw std::runtime_error("restart file " + path + ": the contact list does not match the spheres");
   if (s.listValid) s.findColumnRows();  // lastColumnRow is derived, not stored
+  // Files of earlier builds kept the last result of a contact that has ended.
+  for (std::size_t k = 0; k < s.pairs.colTouching.size(); ++k)
+    if (!s.pairs.colTouching[k]) s.pairs.colResult[k] = {};
   if (s.wallHistory.size() != ns * s.walls.size() || s.wallTouching.size() != s.wallHistory.size() ||
       s.wallRollingSpring.size() != (s.rollingSprings() ? s.wallHistory.size() : 0))
     throw std::runtime_error("restart file " + path + ": wall history does not match the walls");

@@ -87,11 +87,13 @@ struct PairList {
   std::vector<std::uint8_t> touching;  ///< the pair is in contact now
   /// What a contact does to j: the force on sphere j and the torque on its body.
   struct ColumnResult {
-    Eigen::Vector3d force, torque;
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
   };
   std::vector<std::uint32_t> colStart;  ///< per sphere j, into the column slots (size spheres + 1)
   std::vector<std::uint32_t> pairCol;   ///< pair → its column slot
-  std::vector<ColumnResult> colResult;  ///< column order; valid where colTouching is set
+  /// Column order; zero where colTouching is clear, so that a body adds its column slots without
+  /// a test per slot (a branch that a quarter of the slots take at random).
+  std::vector<ColumnResult> colResult;
   std::vector<std::uint8_t> colTouching;
   /// Per body: the lowest and the highest sphere whose row holds a pair with one of its spheres
   /// as j (the sphere count and 0 if none). A body whose column rows all lie in its thread's
