@@ -14,8 +14,9 @@
 // of a noisy host; the results do not depend on the thread count, so the heap is the same),
 // --ceiling (with --interleave: after each chunk on T threads, bench/host_ceiling.h's fp kernel,
 // which shares no data, runs about 0.05 s on 1 thread and then on T: the host's ceiling for any
-// T-thread speedup in the same minutes, printed next to the lift's; its time is left out of the
-// lift's wall and CPU seconds), --tangential (WorldDef contact.tangential: "mindlin", the default,
+// T-thread speedup in the same minutes, printed next to the lift's, with the smallest, median and
+// largest round trip of one cache line between two threads after those chunks; their time is
+// left out of the lift's wall and CPU seconds), --tangential (WorldDef contact.tangential: "mindlin", the default,
 // or "mindlin_projected", the spring update of LIGGGHTS' tangential_model history).
 // Plain argument parsing: this is a benchmark driver, not a repose subcommand.
 
@@ -208,6 +209,7 @@ int run(const Options& o) {
   // The host ceiling's kernel, calibrated before the timed part: seconds on 1 and on T threads,
   // and the wall and CPU seconds it took, which the lift's are net of.
   double sink = 0, ceilingOne = 0, ceilingT = 0, ceilingWall = 0, ceilingCpu = 0;
+  std::vector<double> lineTrips;  // ns per round trip of a line between two threads, per chunk
   const std::function<double(std::int64_t, int)> ceilingKernel = [](std::int64_t u, int) { return bench::fpKernel(u); };
   const std::int64_t ceilingUnits = o.ceiling ? bench::unitsFor(ceilingKernel, 0.05, sink) : 0;
   const double cpu0 = cpuSeconds();
@@ -233,6 +235,7 @@ int run(const Options& o) {
       const double k0 = bench::now(), kc0 = cpuSeconds();
       ceilingOne += bench::timedParallel(ceilingKernel, ceilingUnits, 1, sink);
       ceilingT += bench::timedParallel(ceilingKernel, ceilingUnits, o.threads, sink);
+      lineTrips.push_back(bench::lineRoundTripNs(20000));
       ceilingWall += bench::now() - k0, ceilingCpu += cpuSeconds() - kc0;
     }
   }
@@ -260,11 +263,15 @@ int run(const Options& o) {
     const double rateT = n * static_cast<double>(chunkSteps[1]) / chunkWall[1];
     // The ceiling: T threads did T times the 1-thread work.
     const double ceiling = o.ceiling ? o.threads * ceilingOne / ceilingT : 0;
-    char ceilingJson[120] = "null";
-    if (o.ceiling)
-      std::snprintf(ceilingJson, sizeof ceilingJson, "{\"fp_speedup\": %.3f, \"lift_of_ceiling\": %.3f}", ceiling,
-                    rateT / rate1 / ceiling);
-    char buffer[600];
+    char ceilingJson[200] = "null";
+    if (o.ceiling) {
+      std::sort(lineTrips.begin(), lineTrips.end());
+      std::snprintf(ceilingJson, sizeof ceilingJson,
+                    "{\"fp_speedup\": %.3f, \"lift_of_ceiling\": %.3f, \"line_round_trip_ns\": [%.0f, %.0f, %.0f]}",
+                    ceiling, rateT / rate1 / ceiling, lineTrips.front(), lineTrips[lineTrips.size() / 2],
+                    lineTrips.back());
+    }
+    char buffer[800];
     std::snprintf(buffer, sizeof buffer,
                   "{\"chunk_steps\": %ld, \"threads\": [1, %d], \"steps\": [%ld, %ld], \"wall_s\": [%.3f, %.3f], "
                   "\"sphere_steps_per_s\": [%.4e, %.4e], \"speedup\": %.3f, \"host_ceiling\": %s}",

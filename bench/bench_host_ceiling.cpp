@@ -7,6 +7,8 @@
 //   bench_host_ceiling [--rounds 15] [--slice-ms 300] [--json]
 //
 // Kernels: alu (the core's clock), fp (contact-law-like arithmetic in L1), memory (bandwidth).
+// Then, once per round, the round trip of one cache line between the two threads (line): what
+// any data shared at a block boundary costs. On a VM it moves with where the host puts the vCPUs.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -88,8 +90,17 @@ int main(int argc, char** argv) {
       std::printf("%-8s %10.2f %10.2f %10.2f\n", k.name, median(speedup), *lo, *hi);
     }
   }
+  std::vector<double> trip;
+  for (int r = 0; r < rounds; ++r) trip.push_back(bench::lineRoundTripNs(100000));
+  const auto [tripLo, tripHi] = std::minmax_element(trip.begin(), trip.end());
   if (json)
-    std::printf("{\"rounds\": %d, \"slice_ms\": %g, \"speedup_2_threads\": {%s}}\n", rounds, sliceMs, rows.c_str());
+    std::printf(
+        "{\"rounds\": %d, \"slice_ms\": %g, \"speedup_2_threads\": {%s}, "
+        "\"line_round_trip_ns\": {\"median\": %.1f, \"min\": %.1f, \"max\": %.1f}}\n",
+        rounds, sliceMs, rows.c_str(), median(trip), *tripLo, *tripHi);
+  else
+    std::printf("%-8s %10.0f %10.0f %10.0f   (ns per round trip of one cache line between the threads)\n", "line",
+                median(trip), *tripLo, *tripHi);
   // The sink keeps the kernels' results alive; printing it where nobody looks costs nothing.
   if (sink == 42.0) std::fprintf(stderr, "\n");
   return 0;

@@ -1,8 +1,10 @@
 // Kernels that share no data between threads, to measure what the host gives two threads of any
-// code (bench_host_ceiling, bench_heap_lift --ceiling; docs/PERFORMANCE.md).
+// code, and the round trip of the one line that two threads do share (bench_host_ceiling,
+// bench_heap_lift --ceiling; docs/PERFORMANCE.md).
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -82,6 +84,34 @@ inline double timedParallel(const std::function<double(std::int64_t, int)>& kern
   }
   sink += total;
   return t1 - t0;
+}
+
+/// Nanoseconds per round trip of one cache line between two threads: each waits for the other's
+/// store to an atomic and answers with its own, `trips` times. What the line's journey costs
+/// decides what a 2-thread solver pays at its blocks' boundary; the kernels above share no data
+/// and do not see it.
+inline double lineRoundTripNs(int trips) {
+  alignas(64) std::atomic<int> line{0};
+  double t0 = 0, t1 = 0;
+#pragma omp parallel num_threads(2)
+  {
+    const int me = omp_get_thread_num();
+#pragma omp barrier
+    if (me == 0) t0 = now();
+    for (int i = 0; i < trips; ++i) {
+      if (me == 0) {
+        line.store(2 * i + 1, std::memory_order_release);
+        while (line.load(std::memory_order_acquire) != 2 * i + 2) {
+        }
+      } else {
+        while (line.load(std::memory_order_acquire) != 2 * i + 1) {
+        }
+        line.store(2 * i + 2, std::memory_order_release);
+      }
+    }
+    if (me == 0) t1 = now();
+  }
+  return (t1 - t0) / trips * 1e9;
 }
 
 /// Units of `kernel` that take about `seconds` on one thread.

@@ -9,8 +9,10 @@
 # (bench_heap_lift --interleave), which times both thread counts in the same minutes of a noisy
 # host. It prints per case the median wall time and sphere-steps/s of each code and the ratios,
 # and the interleaved 2-thread speedups, and after each round what the host gives two threads of
-# code that shares nothing (bench_host_ceiling: the ceiling of any 2-thread speedup). Then it
-# runs the scaling benchmark (2k, 8k, 32k spheres).
+# code that shares nothing (bench_host_ceiling: the ceiling of any 2-thread speedup) and what one
+# cache line's round trip between the two threads costs (what data shared at the blocks' boundary
+# pays; on a VM it moves with where the host puts the vCPUs). Then it runs the scaling benchmark
+# (2k, 8k, 32k spheres).
 #
 #   bench/liggghts/run_comparison.sh [--runs 3] [--build-dir build-bench] [--work-dir DIR]
 #                                    [--lift-s 0.5] [--skip-install] [--skip-scaling]
@@ -152,6 +154,10 @@ for case in ("spheres", "clumps"):
         ceil = [r["interleaved"]["host_ceiling"] for r in il if r["interleaved"].get("host_ceiling")]
         if ceil:
             print("%-8s host ceiling between those chunks (fp kernel, no shared data): %s" % (case, ", ".join("%.2f" % c["fp_speedup"] for c in ceil)))
+            trips = [c["line_round_trip_ns"] for c in ceil if "line_round_trip_ns" in c]
+            if trips:
+                print("%-8s one cache line's round trip between the threads after those chunks, ns (min/median/max): %s" % (
+                    case, ", ".join("%.0f/%.0f/%.0f" % tuple(t) for t in trips)))
     h = pick("repose", case, 1)[-1]
     print("         heap after the lift: Repose   %s\n                              LIGGGHTS %s" % (h["repose_heap"], h["liggghts_heap"]))
 hc = pick("host-ceiling", "host", 2)
@@ -159,6 +165,9 @@ if hc:
     print("host ceiling, 2 T1 / T2 of kernels with no shared data, after each round's clump runs (bench_host_ceiling, medians):")
     for k in ("alu", "fp", "memory"):
         print("         %-7s %s" % (k, ", ".join("%.2f" % r["speedup_2_threads"][k]["median"] for r in hc)))
+    if all("line_round_trip_ns" in r for r in hc):
+        print("         %-7s %s   (ns per round trip of one cache line between the threads, medians)" % (
+            "line", ", ".join("%.0f" % r["line_round_trip_ns"]["median"] for r in hc)))
 print("\nmedians of %d run(s); raw rows in %s" % (len(pick("liggghts", "spheres", 1)), sys.argv[1]))
 EOF
 
