@@ -87,31 +87,40 @@ inline double timedParallel(const std::function<double(std::int64_t, int)>& kern
 }
 
 /// Nanoseconds per round trip of one cache line between two threads: each waits for the other's
-/// store to an atomic and answers with its own, `trips` times. What the line's journey costs
-/// decides what a 2-thread solver pays at its blocks' boundary; the kernels above share no data
-/// and do not see it.
-inline double lineRoundTripNs(int trips) {
+/// store to an atomic and answers with its own, up to `trips` times or for about `maxSeconds`
+/// (a host that runs both threads on one core takes a time slice per trip). What the line's
+/// journey costs decides what a 2-thread solver pays at its blocks' boundary; the kernels above
+/// share no data and do not see it. NaN if the runtime gives fewer than two threads.
+inline double lineRoundTripNs(int trips, double maxSeconds = 0.05) {
+  constexpr int stop = -1;
   alignas(64) std::atomic<int> line{0};
   double t0 = 0, t1 = 0;
+  int done = 0;
 #pragma omp parallel num_threads(2)
   {
-    const int me = omp_get_thread_num();
+    const bool pair = omp_get_num_threads() == 2;
 #pragma omp barrier
-    if (me == 0) t0 = now();
-    for (int i = 0; i < trips; ++i) {
-      if (me == 0) {
-        line.store(2 * i + 1, std::memory_order_release);
-        while (line.load(std::memory_order_acquire) != 2 * i + 2) {
+    if (pair && omp_get_thread_num() == 0) {
+      t0 = now();
+      for (; done < trips; ++done) {
+        if ((done & 255) == 255 && now() - t0 > maxSeconds) break;
+        line.store(2 * done + 1, std::memory_order_release);
+        while (line.load(std::memory_order_acquire) != 2 * done + 2) {
         }
-      } else {
-        while (line.load(std::memory_order_acquire) != 2 * i + 1) {
+      }
+      t1 = now();
+      line.store(stop, std::memory_order_release);
+    } else if (pair) {
+      for (int i = 0;; ++i) {
+        int seen = 0;
+        while ((seen = line.load(std::memory_order_acquire)) != 2 * i + 1 && seen != stop) {
         }
+        if (seen == stop) break;
         line.store(2 * i + 2, std::memory_order_release);
       }
     }
-    if (me == 0) t1 = now();
   }
-  return (t1 - t0) / trips * 1e9;
+  return done > 0 ? (t1 - t0) / done * 1e9 : std::nan("");
 }
 
 /// Units of `kernel` that take about `seconds` on one thread.
