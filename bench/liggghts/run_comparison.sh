@@ -168,6 +168,13 @@ if hc:
     if all("line_round_trip_ns" in r for r in hc):
         print("         %-7s %s   (ns per round trip of one cache line between the threads, medians)" % (
             "line", ", ".join("%.0f" % r["line_round_trip_ns"]["median"] for r in hc)))
+    # An fp kernel that gains nothing from a second thread: the host ran both on one core (the two
+    # hardware threads of one core, where the line's round trip is short), and that round's
+    # 2-thread figures say nothing about the code.
+    void = [i + 1 for i, r in enumerate(hc) if r["speedup_2_threads"]["fp"]["median"] < 1.3]
+    if void:
+        print("         round(s) %s: the host gave both threads one core (fp < 1.3); their 2-thread figures are void" %
+              ", ".join(str(i) for i in void))
 print("\nmedians of %d run(s); raw rows in %s" % (len(pick("liggghts", "spheres", 1)), sys.argv[1]))
 EOF
 
