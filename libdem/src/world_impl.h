@@ -228,13 +228,13 @@ struct World::Impl {
   /// torque are the body's current ones (bodies.f and bodies.t, or still in registers).
   [[gnu::always_inline]] inline bool driftBody(std::size_t b, const DriftStep& d, const BodyConstants& k,
                                                const Eigen::Vector3d& force, const Eigen::Vector3d& torque);
-  /// For a single sphere (k.isotropic) within World::advance: the step's second half kick, the
-  /// unstable test, and driftBody into the step `d`, in one (body_drift.h). True: the sphere left
-  /// its skin; `unstableBody`: unstable(b) after the kick.
   /// driftBody's branch for a single sphere, from its v and L after the half kick: everything else
   /// it moves is stored once (body_drift.h).
   [[gnu::always_inline]] inline bool driftSphere(std::size_t b, const DriftStep& d, double invI,
                                                  const Eigen::Vector3d& v, const Eigen::Vector3d& L);
+  /// For a single sphere (k.isotropic) within World::advance: the step's second half kick, the
+  /// unstable test, and driftBody into the step `d`, in one (body_drift.h). True: the sphere left
+  /// its skin; `unstableBody`: unstable(b) after the kick.
   [[gnu::always_inline]] inline bool kickAndDriftSphere(std::size_t b, const DriftStep& d, const BodyConstants& k,
                                                         const Eigen::Vector3d& force, const Eigen::Vector3d& torque,
                                                         bool& unstableBody);
