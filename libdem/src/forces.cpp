@@ -48,7 +48,6 @@ double World::Impl::pairContacts(std::size_t i, std::int64_t& touching, Eigen::V
     if (dist2 >= sum * sum) {
       if (pairs.touching[p]) {
         pairs.touching[p] = 0;
-        pairs.colTouching[pairs.pairCol[p]] = 0;
         pairs.colResult[pairs.pairCol[p]] = {};  // j's body adds every column slot
         pairs.history[p] = {};
         if (rollingSprings()) pairs.rollingSpring[p].setZero();
@@ -97,10 +96,7 @@ double World::Impl::pairContacts(std::size_t i, std::int64_t& touching, Eigen::V
     const contact::Result r = contact::contactForce(m, materials.pair(mi, spheres.material[j]), c, pairs.history[p],
                                                     rollingSprings() ? &pairs.rollingSpring[p] : nullptr, step);
     const std::uint32_t k = pairs.pairCol[p];
-    if (!pairs.touching[p]) {
-      pairs.touching[p] = 1;
-      pairs.colTouching[k] = 1;
-    }
+    if (!pairs.touching[p]) pairs.touching[p] = 1;
     ++touching;
     PairList::ColumnResult& out = pairs.colResult[k];
     force += r.force;

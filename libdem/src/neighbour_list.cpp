@@ -166,13 +166,11 @@ void World::Impl::buildList() {
   for (std::size_t s = 0; s < n; ++s) pairs.colStart[s + 1] += pairs.colStart[s];
   pairs.pairCol.resize(total);
   pairs.colResult.assign(total, {});
-  pairs.colTouching.resize(total);
   rowCount.assign(pairs.colStart.begin(), pairs.colStart.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p) {
       const std::uint32_t j = pairs.j[p], k = rowCount[j]++;
       pairs.pairCol[p] = k;
-      pairs.colTouching[k] = pairs.touching[p];
     }
   findColumnRows();
   std::copy(spheres.x.begin(), spheres.x.end(), spheres.xRef.begin());

@@ -162,6 +162,20 @@ void reducedPairs(Reader& r, std::vector<PairList::Reduced>& reduced) {
   for (std::size_t k = 0; k < rStar.size(); ++k) reduced[k] = {rStar[k], mStar[k]};
 }
 
+// Each column slot's touching flag, which RST5 stores. In memory it is the flag of the slot's row
+// pair, so it is written from the rows and read only to check the file.
+void columnFlags(Writer& w, const PairList& pairs) {
+  std::vector<std::uint8_t> flags(pairs.colResult.size(), 0);
+  for (std::size_t p = 0; p < pairs.pairCol.size(); ++p) flags[pairs.pairCol[p]] = pairs.touching[p];
+  w.vec(flags);
+}
+void columnFlags(Reader& r, const PairList& pairs) {
+  std::vector<std::uint8_t> flags;
+  r.vec(flags);
+  if (flags.size() != pairs.colResult.size())
+    throw std::runtime_error("restart file " + r.path + ": the contact list does not match the spheres");
+}
+
 template <typename Io, typename S>
 void dynamicState(Io& io, S& w) {
   // Same order for writing and reading.
@@ -172,8 +186,9 @@ void dynamicState(Io& io, S& w) {
   histories(io, w.pairs.history, w.pairs.rollingSpring, w.rollingSprings());
   reducedPairs(io, w.pairs.reduced);
   io.vec(w.pairs.touching);
-  io.vec(w.pairs.colStart), io.vec(w.pairs.pairCol), io.vec(w.pairs.colResult), io.vec(w.pairs.colTouching),
-      io.vec(w.pairs.firstColumnRow);
+  io.vec(w.pairs.colStart), io.vec(w.pairs.pairCol), io.vec(w.pairs.colResult);
+  columnFlags(io, w.pairs);
+  io.vec(w.pairs.firstColumnRow);
   histories(io, w.wallHistory, w.wallRollingSpring, w.rollingSprings());
   io.vec(w.wallTouching);
   io.vec(w.bodyId), io.vec(w.bodySlot), io.vec(w.sphereId), io.vec(w.sphereSlot), io.pod(w.rebuildsSinceSort);
@@ -265,14 +280,18 @@ World World::loadRestart(const std::string& path) {
   const std::size_t np = s.pairs.j.size();
   if (s.listValid &&
       (s.pairs.rowStart.size() != ns + 1 || s.pairs.colStart.size() != ns + 1 || s.pairs.firstColumnRow.size() != nb ||
-       s.pairs.pairCol.size() != np || s.pairs.colResult.size() != np || s.pairs.colTouching.size() != np ||
-       s.pairs.touching.size() != np || s.pairs.reduced.size() != np ||
-       s.pairs.rollingSpring.size() != (s.rollingSprings() ? np : 0)))
+       s.pairs.pairCol.size() != np || s.pairs.colResult.size() != np || s.pairs.touching.size() != np ||
+       s.pairs.reduced.size() != np || s.pairs.rollingSpring.size() != (s.rollingSprings() ? np : 0)))
     throw std::runtime_error("restart file " + path + ": the contact list does not match the spheres");
-  if (s.listValid) s.findColumnRows();  // lastColumnRow is derived, not stored
-  // Files of earlier builds kept the last result of a contact that has ended.
-  for (std::size_t k = 0; k < s.pairs.colTouching.size(); ++k)
-    if (!s.pairs.colTouching[k]) s.pairs.colResult[k] = {};
+  if (s.listValid) {
+    s.findColumnRows();  // lastColumnRow is derived, not stored
+    // Files of earlier builds kept the last result of a contact that had ended.
+    for (std::size_t p = 0; p < np; ++p) {
+      if (s.pairs.pairCol[p] >= np)
+        throw std::runtime_error("restart file " + path + ": the contact list does not match the spheres");
+      if (!s.pairs.touching[p]) s.pairs.colResult[s.pairs.pairCol[p]] = {};
+    }
+  }
   if (s.wallHistory.size() != ns * s.walls.size() || s.wallTouching.size() != s.wallHistory.size() ||
       s.wallRollingSpring.size() != (s.rollingSprings() ? s.wallHistory.size() : 0))
     throw std::runtime_error("restart file " + path + ": wall history does not match the walls");

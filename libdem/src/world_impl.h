@@ -91,10 +91,9 @@ struct PairList {
   };
   std::vector<std::uint32_t> colStart;  ///< per sphere j, into the column slots (size spheres + 1)
   std::vector<std::uint32_t> pairCol;   ///< pair → its column slot
-  /// Column order; zero where colTouching is clear, so that a body adds its column slots without
-  /// a test per slot (a branch that a quarter of the slots take at random).
+  /// Column order; zero where the slot's pair is not touching, so that a body adds its column
+  /// slots without a test per slot (a branch that a quarter of the slots take at random).
   std::vector<ColumnResult> colResult;
-  std::vector<std::uint8_t> colTouching;
   /// Per body: the lowest and the highest sphere whose row holds a pair with one of its spheres
   /// as j (the sphere count and 0 if none). A body whose column rows all lie in its thread's
   /// block finishes at its turn; one with rows in a lower block, once that block's feeders are
