@@ -199,12 +199,16 @@ int run(const Options& o) {
   dem::World world = build(o, packing, dt, worstFit);
   const dem::WallId cylinder = static_cast<dem::WallId>(world.wallCount() - 1);
 
+  // Same step count as the deck: floor(lift / dt + 0.5).
+  const auto steps = static_cast<long>(std::floor(o.liftSeconds / dt + 0.5));
+  if (o.interleave >= steps)
+    throw std::invalid_argument("--interleave " + std::to_string(o.interleave) + " leaves no chunk on " +
+                                std::to_string(o.threads) + " threads: the lift has " + std::to_string(steps) +
+                                " steps");
   const auto presettle = static_cast<long>(std::floor(o.presettleSeconds / dt + 0.5));
   world.advance(presettle);
   world.resetProfile();
 
-  // Same step count as the deck: floor(lift / dt + 0.5).
-  const auto steps = static_cast<long>(std::floor(o.liftSeconds / dt + 0.5));
   world.setWallVelocity(cylinder, {0, 0, liftSpeed});
   // The host ceiling's kernel, calibrated before the timed part: seconds on 1 and on T threads,
   // and the wall and CPU seconds it took, which the lift's are net of.
