@@ -12,7 +12,8 @@
 # code that shares nothing (bench_host_ceiling: the ceiling of any 2-thread speedup) and what one
 # cache line's round trip between the two threads costs (what data shared at the blocks' boundary
 # pays; on a VM it moves with where the host puts the vCPUs). Then it runs the scaling benchmark
-# (2k, 8k, 32k spheres).
+# (2k, 8k, 32k spheres), each size alone and then the sizes interleaved in the same minutes
+# (bench_scaling_interleaved), on 1 and 2 threads.
 #
 #   bench/liggghts/run_comparison.sh [--runs 3] [--build-dir build-bench] [--work-dir DIR]
 #                                    [--lift-s 0.5] [--skip-install] [--skip-scaling]
@@ -68,7 +69,7 @@ echo "== Repose tangential model: $tangential"
 echo "== load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" --target bench_heap_lift bench_dem_scaling bench_host_ceiling -j2
+cmake --build "$build" --target bench_heap_lift bench_dem_scaling bench_scaling_interleaved bench_host_ceiling -j2
 
 cd "$work"
 cp "$here"/material.in "$here"/in.spheres_fill "$here"/in.spheres_lift "$here"/in.clumps "$here"/seed10.multisphere .
@@ -181,4 +182,10 @@ EOF
 if [[ $scaling -eq 1 ]]; then
   echo "== scaling: one step of N stacked spheres (cost per sphere-step should stay flat)"
   "$build/bench/bench_dem_scaling" --benchmark_counters_tabular=true
+  echo "== scaling, the sizes interleaved: their ratio in the same minutes of the host"
+  for threads in 1 2; do
+    for order in "" --shuffled; do
+      "$build/bench/bench_scaling_interleaved" --threads "$threads" $order
+    done
+  done
 fi
