@@ -18,9 +18,11 @@
 #   bench/liggghts/run_comparison.sh [--runs 3] [--build-dir build-bench] [--work-dir DIR]
 #                                    [--lift-s 0.5] [--skip-install] [--skip-scaling]
 #                                    [--reuse-fill]   (keep case 1's settled packing from an earlier run in --work-dir)
-#                                    [--tangential mindlin|mindlin_projected]   (Repose's spring update; the
-#                                     second is LIGGGHTS' own: the spring's normal part dropped, its length
-#                                     not restored; docs/PERFORMANCE.md)
+#                                    [--tangential mindlin_projected|mindlin]   (Repose's spring update. The
+#                                     default is LIGGGHTS' own, so that both codes solve the same physics, as
+#                                     issue 4 asks: the spring's normal part dropped, its length not restored.
+#                                     "mindlin", Repose's default for calibrations, also restores the length:
+#                                     a square root and a division more per contact; docs/PERFORMANCE.md)
 #
 # On a machine shared with other work, set OMP_WAIT_POLICY=passive: spinning OpenMP threads
 # whose partner waits for a core make the 2-thread runs many times slower (docs/PERFORMANCE.md).
@@ -35,7 +37,7 @@ lift_s=0.5
 install=1
 scaling=1
 reuse_fill=0
-tangential=mindlin
+tangential=mindlin_projected
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --runs) runs=$2; shift 2 ;;
@@ -72,7 +74,7 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" --target bench_heap_lift bench_dem_scaling bench_scaling_interleaved bench_host_ceiling -j2
 
 cd "$work"
-cp "$here"/material.in "$here"/in.spheres_fill "$here"/in.spheres_lift "$here"/in.clumps "$here"/seed10.multisphere .
+cp "$here"/material.in "$here"/heap_walls.in "$here"/in.lattice_scaling "$here"/in.spheres_fill "$here"/in.spheres_lift "$here"/in.clumps "$here"/seed10.multisphere .
 python3 "$here/make_cylinder_stl.py" cylinder.stl
 
 # LIGGGHTS' screen output goes to files: `-screen none` crashes 3.8 while it reads an STL
@@ -186,6 +188,21 @@ if [[ $scaling -eq 1 ]]; then
   for threads in 1 2; do
     for order in "" --shuffled; do
       "$build/bench/bench_scaling_interleaved" --threads "$threads" $order
+    done
+  done
+  # LIGGGHTS on the same lattice (in.lattice_scaling), the sizes in turn within each round: whether
+  # its cost per sphere-step bends at 32k on this host as well.
+  echo "== scaling, LIGGGHTS on the same lattice (1 thread; ratio: rate / the round's 2k rate)"
+  printf "%6s %8s %6s %8s %10s %7s\n" round spheres steps "wall s" "M s-st/s" ratio
+  for round in 1 2 3; do
+    first=""
+    for nx in 14 28 56; do
+      liggghts -in in.lattice_scaling -var nx "$nx" -var steps 1000 -log "lattice_$nx.log" > "lattice_$nx.screen"
+      read -r n steps < <(atoms_steps "lattice_$nx.log")
+      wall=$(loop_time "lattice_$nx.log")
+      rate=$(awk -v n="$n" -v s="$steps" -v t="$wall" 'BEGIN {printf "%.3f", n * s / t / 1e6}')
+      [[ -n "$first" ]] || first=$rate
+      printf "%6d %8d %6d %8.2f %10.2f %7.3f\n" "$round" "$n" "$steps" "$wall" "$rate" "$(awk -v a="$rate" -v b="$first" 'BEGIN {print a / b}')"
     done
   done
 fi
