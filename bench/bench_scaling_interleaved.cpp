@@ -3,10 +3,10 @@
 // shares (docs/PERFORMANCE.md "Scaling": the 1-thread 32k rate moved by a factor of two between
 // runs minutes apart). Here the lattices of moving_lattice.h at every size live side by side and
 // take turns: each round times one chunk of steps per size (about --chunk-ms, after a short
-// untimed warm-up that brings the size's data back into the caches), and the cost per sphere-step
-// of each size is compared with the first size's within the round. The printed ratio
-// (rate / first size's rate, 1 = linear) is then what the code does at that size, with the host's
-// minute-to-minute changes left out; the spread over rounds is what remains of the host.
+// untimed warm-up that brings the size's data back into the caches). The printed ratio, a size's
+// rate over all rounds against the first size's over the same rounds (1 = linear), is then what
+// the code does at that size with the host's minute-to-minute changes shared by both; the spread
+// of the same ratio round by round is what remains of the host.
 //
 //   bench_scaling_interleaved [--sizes 2000,8000,32000] [--threads 1] [--shuffled] [--rounds 40]
 //                             [--chunk-ms 20] [--json]
