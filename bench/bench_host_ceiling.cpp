@@ -19,14 +19,9 @@
 #include <omp.h>
 
 #include "host_ceiling.h"
+#include "spread.h"
 
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 int usage(const char* why) {
   std::fprintf(stderr,
@@ -80,27 +75,27 @@ int main(int argc, char** argv) {
       const double two = bench::timedParallel(k.run, units, 2, sink);
       speedup.push_back(2 * one / two);
     }
-    const auto [lo, hi] = std::minmax_element(speedup.begin(), speedup.end());
+    const bench::Spread s = bench::spreadOf(speedup);
     if (json) {
       char row[200];
       std::snprintf(row, sizeof row, "%s\"%s\": {\"median\": %.3f, \"min\": %.3f, \"max\": %.3f}",
-                    rows.empty() ? "" : ", ", k.name, median(speedup), *lo, *hi);
+                    rows.empty() ? "" : ", ", k.name, s.median, s.min, s.max);
       rows += row;
     } else {
-      std::printf("%-8s %10.2f %10.2f %10.2f\n", k.name, median(speedup), *lo, *hi);
+      std::printf("%-8s %10.2f %10.2f %10.2f\n", k.name, s.median, s.min, s.max);
     }
   }
   std::vector<double> trip;
   for (int r = 0; r < rounds; ++r) trip.push_back(bench::lineRoundTripNs(100000));
-  const auto [tripLo, tripHi] = std::minmax_element(trip.begin(), trip.end());
+  const bench::Spread t = bench::spreadOf(trip);
   if (json)
     std::printf(
         "{\"rounds\": %d, \"slice_ms\": %g, \"speedup_2_threads\": {%s}, "
         "\"line_round_trip_ns\": {\"median\": %.1f, \"min\": %.1f, \"max\": %.1f}}\n",
-        rounds, sliceMs, rows.c_str(), median(trip), *tripLo, *tripHi);
+        rounds, sliceMs, rows.c_str(), t.median, t.min, t.max);
   else
     std::printf("%-8s %10.0f %10.0f %10.0f   (ns per round trip of one cache line between the threads)\n", "line",
-                median(trip), *tripLo, *tripHi);
+                t.median, t.min, t.max);
   // The sink keeps the kernels' results alive; printing it where nobody looks costs nothing.
   if (sink == 42.0) std::fprintf(stderr, "\n");
   return 0;

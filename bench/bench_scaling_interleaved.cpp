@@ -25,6 +25,7 @@
 
 #include "moving_lattice.h"
 #include "repose/dem/world.h"
+#include "spread.h"
 
 namespace {
 
@@ -100,16 +101,6 @@ double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_cloc
   return std::chrono::duration<double>(b - a).count();
 }
 
-struct Summary {
-  double min = 0, median = 0, max = 0;
-};
-
-Summary summarise(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return {v.front(), n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]), v.back()};
-}
-
 // Steps of a chunk: a multiple of 10 (World::advance's batches between runUntil's checks, as in
 // bench_dem_scaling) lasting about chunkMs at the rate of a first, untimed chunk.
 std::int64_t chunkSteps(dem::World& world, double chunkMs) {
@@ -168,7 +159,7 @@ int run(const Options& o) {
     const Size& s = sizes[k];
     std::vector<double> perRound(s.rate.size());
     for (std::size_t r = 0; r < perRound.size(); ++r) perRound[r] = s.rate[r] / sizes.front().rate[r];
-    const Summary spread = summarise(perRound);
+    const bench::Spread spread = bench::spreadOf(perRound);
     const double rate = s.sphereSteps / s.seconds;
     if (o.json) {
       std::printf(
