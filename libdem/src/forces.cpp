@@ -1,12 +1,13 @@
 // Contact forces: one pass over the bodies. A body's spheres compute their wall contacts and the
-// Verlet pairs of their rows, summing what acts on the body itself in registers and writing the
-// partner's share into the partner's column slot (no atomics). The pairs in which a sphere is j
-// come from rows of lower spheres, already computed by the time the pass reaches it, so the body
-// adds its column slots and takes its second half kick at once, while its data is in cache. Only
-// a body with a column pair from a lower thread's block may have to wait for that block's
-// feeders, the bodies whose rows write other blocks' columns. A thread computes its feeders'
-// contacts first and says so, and within a step the threads never meet at a barrier: in a
-// contiguous block of a spatial order the feeders lie at its end, and a higher block would
+// Verlet pairs of their rows, summing what acts on the body itself in registers and leaving the
+// partner's share for the partner's body (no atomics): in the partner's column slot, or added to
+// the partner's running sum where that gives the same bits (addColumns, docs/DEM.md). The pairs in
+// which a sphere is j come from rows of lower spheres, already computed by the time the pass
+// reaches it, so the body adds its column terms and takes its second half kick at once, while its
+// data is in cache. Only a body with a column pair from a lower thread's block may have to wait
+// for that block's feeders, the bodies whose rows write other blocks' columns. A thread computes
+// its feeders' contacts first and says so, and within a step the threads never meet at a barrier:
+// in a contiguous block of a spatial order the feeders lie at its end, and a higher block would
 // otherwise wait for the lower one to finish. Each body sums its terms in the same order whatever
 // the threads: the result does not depend on their number.
 // Within World::advance a kicked body also drifts on into the next step in the same pass: no
@@ -95,19 +96,27 @@ double World::Impl::pairContacts(std::size_t i, std::int64_t& touching, Eigen::V
     }
     const contact::Result r = contact::contactForce(m, materials.pair(mi, spheres.material[j]), c, pairs.history[p],
                                                     rollingSprings() ? &pairs.rollingSpring[p] : nullptr, step);
-    const std::uint32_t k = pairs.pairCol[p];
     if (!pairs.touching[p]) pairs.touching[p] = 1;
     ++touching;
-    PairList::ColumnResult& out = pairs.colResult[k];
     force += r.force;
-    out.force = -r.force;
+    Eigen::Vector3d torqueJ;
     if (spheresOnly) {
       const Eigen::Vector3d nf = c.n.cross(r.force);
       torque += ai * nf + r.rollingI;
-      out.torque = aj * nf + r.rollingJ;
+      torqueJ = aj * nf + r.rollingJ;
     } else {
       torque += armI.cross(r.force) + r.rollingI;
-      out.torque = armJ.cross(-r.force) + r.rollingJ;
+      torqueJ = armJ.cross(-r.force) + r.rollingJ;
+    }
+    // j's share: into its slot, or added at once to its sum; x − F and x + (−F) are the same bits.
+    if (pairs.viaSlots[bj]) {
+      PairList::ColumnResult& out = pairs.colResult[pairs.pairCol[p]];
+      out.force = -r.force;
+      out.torque = torqueJ;
+    } else {
+      PairList::ColumnResult& sum = pairs.columnSum[bj];
+      sum.force -= r.force;
+      sum.torque += torqueJ;
     }
   }
   return worst;
@@ -183,12 +192,25 @@ double World::Impl::wallContacts(std::size_t s, std::int64_t& touching, Eigen::V
   return worst;
 }
 
-void World::Impl::addColumns(std::size_t b, Eigen::Vector3d& force, Eigen::Vector3d& torque) const {
-  const std::uint32_t s0 = bodies.firstSphere[b], s1 = s0 + bodies.sphereCount[b];
-  for (std::uint32_t k = pairs.colStart[s0]; k < pairs.colStart[s1]; ++k) {
-    force += pairs.colResult[k].force;
-    torque += pairs.colResult[k].torque;
+void World::Impl::addColumns(std::size_t b, Eigen::Vector3d& force, Eigen::Vector3d& torque) {
+  // The same sum whichever way the terms came: the body's column terms in column order (its
+  // spheres in turn, each in pair order), from zero, then added to the body's own terms. A
+  // single sphere's column order is the pair order in which its running sum grows.
+  Eigen::Vector3d columnForce = Eigen::Vector3d::Zero(), columnTorque = Eigen::Vector3d::Zero();
+  const std::uint32_t s0 = bodies.firstSphere[b];
+  if (pairs.viaSlots[b]) {
+    for (std::uint32_t k = pairs.colStart[s0]; k < pairs.colStart[s0 + bodies.sphereCount[b]]; ++k) {
+      columnForce += pairs.colResult[k].force;
+      columnTorque += pairs.colResult[k].torque;
+    }
+  } else {
+    PairList::ColumnResult& sum = pairs.columnSum[b];
+    columnForce = sum.force;
+    columnTorque = sum.torque;
+    sum = {};
   }
+  force += columnForce;
+  torque += columnTorque;
 }
 
 // OMP_WAIT_POLICY, as the OpenMP runtime reads it, applied to the threads' own waits.
@@ -228,6 +250,7 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
   };
   std::vector<Progress> progress(parts);
   if (deferredBodies.size() < parts) deferredBodies.resize(parts);
+  if (pairs.columnSum.size() != bodies.size()) pairs.columnSum.assign(bodies.size(), {});
   SpinBarrier barrier;
   const WaitPolicy policy = waitPolicy();
   Steps done;
@@ -453,6 +476,9 @@ void World::Impl::partitionBodies(std::size_t parts) {
   // last pair of a row tells).
   feeders.assign(parts, {});
   feeder.assign(nb, 0);
+  // A clump's column terms come in pair order, interleaved over its spheres, not in column order.
+  pairs.viaSlots.assign(nb, 0);
+  for (std::size_t b = 0; b < nb; ++b) pairs.viaSlots[b] = bodies.sphereCount[b] > 1;
   if (!rows) return;
   for (std::size_t k = 0; k + 1 < parts; ++k) {
     const std::size_t end = sphereBegin(blocks[k + 1]);
@@ -463,6 +489,14 @@ void World::Impl::partitionBodies(std::size_t parts) {
       if (feeder[b]) feeders[k].push_back(b);
     }
   }
+  // A feeder's rows run before the block's others, and a higher block's partner may be finished
+  // by another thread: the partners of these rows take their column terms from the slots.
+  for (std::size_t k = 0; k + 1 < parts; ++k)
+    for (const std::uint32_t b : feeders[k]) {
+      const std::uint32_t s0 = bodies.firstSphere[b], s1 = s0 + bodies.sphereCount[b];
+      for (std::uint32_t p = pairs.rowStart[s0]; p < pairs.rowStart[s1]; ++p)
+        pairs.viaSlots[spheres.body[pairs.j[p]]] = 1;
+    }
 }
 
 }  // namespace dem

@@ -94,6 +94,18 @@ struct PairList {
   /// Column order; zero where the slot's pair is not touching, so that a body adds its column
   /// slots without a test per slot (a branch that a quarter of the slots take at random).
   std::vector<ColumnResult> colResult;
+  /// Per body of one sphere: the running sum, in pair order, of what this step's contacts so far
+  /// did to it, unless it takes its column terms from the slots (viaSlots); zero between steps.
+  /// A row adds its share at once instead of leaving it in a slot for the body to read back: on
+  /// one thread the slots of single spheres are never touched, which saves their 48 bytes a pair,
+  /// written and read again, and the slot's index (docs/PERFORMANCE.md, eleventh session).
+  std::vector<ColumnResult> columnSum;
+  /// Per body: its column terms go through the slots. A clump's always do: its terms come in pair
+  /// order, interleaved over its spheres, and are summed in column order. A single sphere's do
+  /// when, in the current partition, a row of a lower block or of a feeder (computed out of
+  /// turn) writes one of them; the others are written by their own thread in pair order. Both
+  /// ways give the same sum, to the bit.
+  std::vector<std::uint8_t> viaSlots;
   /// Per body: the lowest and the highest sphere whose row holds a pair with one of its spheres
   /// as j (the sphere count and 0 if none). A body whose column rows all lie in its thread's
   /// block finishes at its turn; one with rows in a lower block, once that block's feeders are
@@ -271,11 +283,11 @@ struct World::Impl {
                                                     Eigen::Vector3d& torque);
   [[gnu::always_inline]] inline double pairContacts(std::size_t sphere, std::int64_t& touching, Eigen::Vector3d& force,
                                                     Eigen::Vector3d& torque);
-  /// Adds the column slots of body b's spheres (their share of lower spheres' row contacts).
-  /// Inlined into the contact pass: as a call, the body's force and torque went through memory
-  /// on their way to the kick (about 2 % of the sphere lift, docs/PERFORMANCE.md).
-  [[gnu::always_inline]] inline void addColumns(std::size_t body, Eigen::Vector3d& force,
-                                                Eigen::Vector3d& torque) const;
+  /// Adds body b's column terms (its spheres' share of lower spheres' row contacts), from the
+  /// slots or from columnSum, which it resets. Inlined into the contact pass: as a call, the
+  /// body's force and torque went through memory on their way to the kick (about 2 % of the
+  /// sphere lift, docs/PERFORMANCE.md).
+  [[gnu::always_inline]] inline void addColumns(std::size_t body, Eigen::Vector3d& force, Eigen::Vector3d& torque);
   /// Body blocks for `parts` threads (recomputed when the bodies or the thread count changed).
   const std::vector<std::uint32_t>& bodyBlocks(std::size_t parts);
   void partitionBodies(std::size_t parts);

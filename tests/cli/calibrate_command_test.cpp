@@ -304,9 +304,11 @@ TEST_CASE("calibrate: a verification round that misses moves the point by the of
   auto c = tinyCalibration();
   c["surface"] = {{"design", "grid"}};
   c["verification"] = {{"repeats", 3}, {"rounds", 2}, {"tolerance_pct", 1e-6}};
-  // Near the middle of what the tiny heap gives over A's range (about 12–17°), so that the
-  // target moved by the first round's offset (a few degrees with 3 tiny heaps) stays in reach.
-  c["target"]["mean_deg"] = 14.5;
+  // Near the middle of what the tiny heap gives over A's range (the design's means span about
+  // 15–20° since the eleventh session's change of the last bits of every run, 12–17° before: a
+  // 150-seed heap is chaotic), so that the target moved by the first round's offset (a few
+  // degrees with 3 tiny heaps) stays in reach.
+  c["target"]["mean_deg"] = 17.5;
   // 150 seeds make a heap so small that one fill in a few has too few profile points on a side
   // to measure; this test is about the rounds, so such a run is left out, not fatal.
   c["on_failure"] = "continue";
@@ -321,7 +323,7 @@ TEST_CASE("calibrate: a verification round that misses moves the point by the of
   CHECK(second != first);
   // The second point is where the surface predicts the target less the first round's offset.
   const double offset = rounds[0]["mean_deg"].get<double>() - rounds[0]["predicted_deg"].get<double>();
-  CHECK(rounds[1]["predicted_deg"].get<double>() == doctest::Approx(14.5 - offset).epsilon(1e-6));
+  CHECK(rounds[1]["predicted_deg"].get<double>() == doctest::Approx(17.5 - offset).epsilon(1e-6));
   // The report's verification and the calibrated config are the last round's.
   CHECK(report["verification"]["seeds"] == json::array({1004, 1005, 1006}));
   CHECK(report["verification"]["mean_deg"] == rounds[1]["mean_deg"]);

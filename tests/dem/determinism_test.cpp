@@ -2,6 +2,7 @@
 // its terms in a fixed order, whether it finishes at its turn or after its thread's block.
 #include <algorithm>
 #include <cstdint>
+#include <random>
 
 #include <doctest/doctest.h>
 
@@ -64,6 +65,42 @@ std::uint64_t runSwitchingThreads(std::int64_t chunk) {
   return world.stateHash();
 }
 
+// The clump gas with a gas of single spheres above it, which falls into it: a single sphere takes
+// its column terms from a running sum where its thread writes them all in pair order, and from
+// the slots otherwise; a clump, always from the slots (forces.cpp). With `switching` the thread
+// count goes 1, 2, 3, 1, … every 250 steps, so that single spheres change from one way to the other.
+std::uint64_t runMixedBed(int threads, bool switching = false) {
+  dem::World world = dem::makeBoxBed(gasBed(threads, 5));
+  const Eigen::Vector3d top = world.wallPlane(1).point;
+  constexpr double r = 2e-3, pitch = 2 * r * 1.05;
+  const dem::ClumpTypeId ball = world.addClumpType({{Eigen::Vector3d::Zero()}, {r}}, 0);
+  double highest = 0;
+  for (std::size_t s = 0; s < world.sphereCount(); ++s) highest = std::max(highest, world.spherePosition(s).z());
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::size_t added = 0;
+  for (double z = highest + r + pitch; z < top.z() - pitch; z += pitch)
+    for (double y = pitch; y < top.y() - pitch; y += pitch)
+      for (double x = pitch; x < top.x() - pitch; x += pitch) {
+        dem::ClumpInit init{dem::Pose{Eigen::Vector3d(x, y, z)}};
+        init.velocity = 3.0 * Eigen::Vector3d(u(rng), u(rng), u(rng) - 1);
+        world.addClump(ball, init);
+        ++added;
+      }
+  CHECK(added > 100);
+  std::size_t mixedSteps = 0;  // steps with a contact between a single sphere and a clump
+  for (int k = 0; k < 3000; ++k) {
+    if (switching && k % 250 == 0) world.setThreads(1 + k / 250 % 3);
+    world.step();
+    const auto pairs = world.contactPairs();
+    mixedSteps += std::any_of(pairs.begin(), pairs.end(), [&](const auto& p) {
+      return world.bodyType(world.sphereBody(p.first)) != world.bodyType(world.sphereBody(p.second));
+    });
+  }
+  CHECK(mixedSteps > 300);
+  return world.stateHash();
+}
+
 }  // namespace
 
 TEST_CASE("dem determinism: advance(n) gives the bits of n calls of step()") {
@@ -106,6 +143,13 @@ TEST_CASE("dem determinism: 1 and 2 threads give the same state hash (clumps, ty
 TEST_CASE("dem determinism: 1 and 3 threads give the same state hash (clumps, type A)") {
   // Three blocks: the middle one both receives column pairs from a lower block and sends them on.
   CHECK(runBed(1, 5, "type_a") == runBed(3, 5, "type_a"));
+}
+
+TEST_CASE("dem determinism: 1, 2 and 3 threads give the same state hash (single spheres and clumps together)") {
+  const std::uint64_t one = runMixedBed(1);
+  CHECK(runMixedBed(2) == one);
+  CHECK(runMixedBed(3) == one);
+  CHECK(runMixedBed(1, true) == one);
 }
 
 TEST_CASE("dem determinism: the hash changes when the state does") {

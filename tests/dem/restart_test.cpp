@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include <doctest/doctest.h>
@@ -102,11 +103,37 @@ TEST_CASE("dem restart: a format RST3 file of the previous version resumes with 
 // tests/data/dem/rst4_single_spheres.restart: 60 single spheres (BedDef, r 3 mm, spacing 1.02,
 // initial speed 2 m/s, rolling type A) after advance(1500), 15 touching pairs, written in format
 // RST4 by libdem at 5a5e2f2, which printed its stateHash 2da31810870ce5d3 and, after advance(500)
-// more, 0724ce49bb41dd3d. That build integrated every orientation.
+// more, 0724ce49bb41dd3d. That build integrated every orientation. Its state after those 500
+// steps is in rst4_single_spheres_after500.txt. Since the contact pass sums a body's column terms
+// apart from its own terms (docs/DEM.md, "Determinism and threads") the run goes on to rounding,
+// no longer to the bit: over the 500 steps the largest difference was 0 in the positions,
+// 3e-17 m/s in the velocities, 5e-15 rad/s in the angular velocities (of up to 75 rad/s) and
+// 1e-16 in the quaternions; the tolerances below are about a thousand times those.
 TEST_CASE("dem restart: a format RST4 file of single spheres goes on as its writer did, orientations included") {
   dem::World old = loadOldRestart("rst4_single_spheres.restart", 1500, 15, 0x2da31810870ce5d3ull);
   old.advance(500);
-  CHECK(old.stateHash() == 0x0724ce49bb41dd3dull);
+  std::ifstream in(std::string(REPOSE_TEST_DATA_DIR) + "/dem/rst4_single_spheres_after500.txt");
+  REQUIRE(in);
+  std::string line;
+  std::size_t bodies = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    std::size_t b = 0;
+    Eigen::Vector3d x, v, w;
+    Eigen::Quaterniond q;
+    row >> b >> x.x() >> x.y() >> x.z() >> v.x() >> v.y() >> v.z() >> w.x() >> w.y() >> w.z() >> q.w() >> q.x() >>
+        q.y() >> q.z();
+    REQUIRE(row);
+    REQUIRE(b < old.bodyCount());
+    CAPTURE(b);
+    CHECK((old.bodyCentreOfMass(b) - x).cwiseAbs().maxCoeff() <= 1e-13);
+    CHECK((old.bodyVelocity(b) - v).cwiseAbs().maxCoeff() <= 1e-13);
+    CHECK((old.bodyAngularVelocity(b) - w).cwiseAbs().maxCoeff() <= 1e-11);
+    CHECK((old.bodyPose(b).orientation.coeffs() - q.coeffs()).cwiseAbs().maxCoeff() <= 1e-13);
+    ++bodies;
+  }
+  CHECK(bodies == old.bodyCount());
 }
 
 TEST_CASE("dem restart: a world saved before its first step resumes exactly too") {
