@@ -18,6 +18,7 @@ function(repose_add_suite label)
 endfunction()
 
 repose_add_suite(dem repose::dem)
+target_include_directories(test_dem PRIVATE ${PROJECT_SOURCE_DIR}/libdem/src)  # unit tests of libdem's internals
 repose_add_suite(doe repose::doe nlohmann_json::nlohmann_json)
 repose_add_suite(image repose::image)
 repose_add_suite(cli repose_tools)

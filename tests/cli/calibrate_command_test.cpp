@@ -339,7 +339,10 @@ TEST_CASE("calibrate: the surface grid reuses the ascent's runs even where centr
   c["factors"][0]["low"] = 0.27;
   c["factors"][0]["high"] = 0.60;
   c["ascent"]["steps"] = 5;
-  c["target"]["mean_deg"] = 16.5;
+  // Inside the grid's range of tiny-heap means (about 16.9–19.9° since the eleventh session's
+  // change of the solver's last bits; the 16.5° of before fell just below it), which the
+  // solve needs; the reuse is what this test is about.
+  c["target"]["mean_deg"] = 18.0;
   c["surface"] = {{"design", "grid"}};
   c["verification"] = {{"skip", true}};
   const auto workdir = dir / "w";
