@@ -106,7 +106,7 @@ TEST_CASE("dem restart: a format RST3 file of the previous version resumes with 
 // more, 0724ce49bb41dd3d. That build integrated every orientation. Its state after those 500
 // steps is in rst4_single_spheres_after500.txt. Since the contact pass sums a body's column terms
 // apart from its own terms (docs/DEM.md, "Determinism and threads") the run goes on to rounding,
-// no longer to the bit: over the 500 steps the largest difference was 0 in the positions,
+// no longer to the bit: over the 500 steps the differences were at most 0 in the positions,
 // 3e-17 m/s in the velocities, 5e-15 rad/s in the angular velocities (of up to 75 rad/s) and
 // 1e-16 in the quaternions; the tolerances below are about a thousand times those.
 TEST_CASE("dem restart: a format RST4 file of single spheres goes on as its writer did, orientations included") {
