@@ -472,13 +472,13 @@ void World::Impl::partitionBodies(std::size_t parts) {
     blocks[k] = static_cast<std::uint32_t>(std::lower_bound(prefix.begin(), prefix.end(), target) - prefix.begin());
     blocks[k] = std::max(blocks[k], blocks[k - 1]);
   }
+  // A clump's column terms come in pair order, interleaved over its spheres, not in column order.
+  pairs.viaSlots.assign(nb, 0);
+  for (std::size_t b = 0; b < nb; ++b) pairs.viaSlots[b] = bodies.sphereCount[b] > 1;
   // Feeders: a body with a row pair whose j lies beyond its block (rows are sorted by j, so the
   // last pair of a row tells).
   feeders.assign(parts, {});
   feeder.assign(nb, 0);
-  // A clump's column terms come in pair order, interleaved over its spheres, not in column order.
-  pairs.viaSlots.assign(nb, 0);
-  for (std::size_t b = 0; b < nb; ++b) pairs.viaSlots[b] = bodies.sphereCount[b] > 1;
   if (!rows) return;
   for (std::size_t k = 0; k + 1 < parts; ++k) {
     const std::size_t end = sphereBegin(blocks[k + 1]);
