@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "driver_main.h"
 #include "heap_lift_input.h"
 #include "host_ceiling.h"
 #include "repose/dem/timestep.h"
@@ -320,10 +321,5 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(parse(argc, argv));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_heap_lift: error: %s\n", e.what());
-    return 1;
-  }
+  return bench::guardedMain("bench_heap_lift", [&] { return run(parse(argc, argv)); });
 }

@@ -23,6 +23,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "driver_main.h"
 #include "moving_lattice.h"
 #include "repose/dem/world.h"
 #include "spread.h"
@@ -179,10 +180,5 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(parse(argc, argv));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_scaling_interleaved: error: %s\n", e.what());
-    return 1;
-  }
+  return bench::guardedMain("bench_scaling_interleaved", [&] { return run(parse(argc, argv)); });
 }
