@@ -473,7 +473,7 @@ void World::Impl::partitionBodies(std::size_t parts) {
     blocks[k] = std::max(blocks[k], blocks[k - 1]);
   }
   // A clump's column terms come in pair order, interleaved over its spheres, not in column order.
-  pairs.viaSlots.assign(nb, 0);
+  pairs.viaSlots.resize(nb);
   for (std::size_t b = 0; b < nb; ++b) pairs.viaSlots[b] = bodies.sphereCount[b] > 1;
   // Feeders: a body with a row pair whose j lies beyond its block (rows are sorted by j, so the
   // last pair of a row tells).
