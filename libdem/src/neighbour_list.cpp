@@ -2,6 +2,7 @@
 // contact history carried over rebuilds by the key (i, j). Every stage gives the same list for
 // any thread count: rows are built independently and sorted by j.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -24,7 +25,7 @@ void World::Impl::buildList() {
     hi = hi.cwiseMax(spheres.x[s]);
   }
   double cell = 2 * maxRadius + skin;
-  long dims[3] = {1, 1, 1};
+  std::array<long, 3> dims{1, 1, 1};
   if (n > 0) {
     for (;;) {
       long total = 1;
@@ -37,7 +38,7 @@ void World::Impl::buildList() {
     }
   }
   if (def.reorderEvery > 0 && (rebuildsSinceSort == 0 || rebuildsSinceSort >= def.reorderEvery)) {
-    reorderBodies(lo, cell);
+    reorderBodies(lo, cell, dims);
     rebuildsSinceSort = 0;
   }
   ++rebuildsSinceSort;

@@ -1,31 +1,22 @@
 // Spatial re-sort of the bodies. A particle factory adds bodies in an order unrelated to space
 // and a flow mixes them, so the partners in a list row and the bodies a gather reads lie all
-// over memory; every few list rebuilds the bodies (and their spheres) are put back in Morton
-// order of their cell, so that neighbours in space are neighbours in memory. The public API keeps
-// numbering bodies and spheres in the order they were added (bodyId / bodySlot, sphereId /
-// sphereSlot). The sort is serial and deterministic, so results still do not depend on the
-// number of threads.
+// over memory; every few list rebuilds the bodies (and their spheres) are put back in the order
+// of their cells (cell_order.h), so that neighbours in space are neighbours in memory. The public
+// API keeps numbering bodies and spheres in the order they were added (bodyId / bodySlot,
+// sphereId / sphereSlot). The sort is serial and deterministic, so results still do not depend
+// on the number of threads.
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <numeric>
 #include <tuple>
 
+#include "cell_order.h"
 #include "world_impl.h"
 
 namespace dem {
 
 namespace {
-
-// Spreads the low 21 bits of v to every third bit (Morton / Z-order interleaving).
-std::uint64_t spreadBits(std::uint64_t v) {
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffull;
-  v = (v | v << 16) & 0x1f0000ff0000ffull;
-  v = (v | v << 8) & 0x100f00f00f00f00full;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ull;
-  v = (v | v << 2) & 0x1249249249249249ull;
-  return v;
-}
 
 template <typename T>
 void permute(std::vector<T>& v, const std::vector<std::uint32_t>& from, std::vector<T>& scratch) {
@@ -42,16 +33,19 @@ void permute(std::vector<T>& v, const std::vector<std::uint32_t>& from) {
 
 }  // namespace
 
-bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell) {
+bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell, const std::array<long, 3>& dims) {
   const std::size_t nb = bodies.size(), ns = spheres.size();
   if (nb < 2) return false;
-  // New order: by Morton code of the body's cell, ties by the current slot (stable).
+  // New order: by the key of the body's cell, ties by the current slot (stable). A clump's centre
+  // of mass may lie just outside its spheres' grid: it takes the nearest cell.
+  const CellOrder order = CellOrder::of(dims);
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(nb);
   const double invCell = 1 / cell;
   for (std::size_t b = 0; b < nb; ++b) {
-    const Eigen::Vector3d c = ((bodies.x[b] - lo) * invCell).cwiseMax(0.0);
-    auto axis = [&c](int a) { return spreadBits(static_cast<std::uint64_t>(std::min(c[a], 2097151.0))); };
-    keyed[b] = {axis(0) | axis(1) << 1 | axis(2) << 2, static_cast<std::uint32_t>(b)};
+    const Eigen::Vector3d c = (bodies.x[b] - lo) * invCell;
+    std::array<long, 3> at{};
+    for (int a = 0; a < 3; ++a) at[a] = std::clamp(static_cast<long>(std::max(c[a], 0.0)), 0L, dims[a] - 1);
+    keyed[b] = {order.key(at), static_cast<std::uint32_t>(b)};
   }
   std::sort(keyed.begin(), keyed.end());
   std::vector<std::uint32_t> bodyFrom(nb);  // new slot → old slot

@@ -305,10 +305,11 @@ TEST_CASE("calibrate: a verification round that misses moves the point by the of
   c["surface"] = {{"design", "grid"}};
   c["verification"] = {{"repeats", 3}, {"rounds", 2}, {"tolerance_pct", 1e-6}};
   // Near the middle of what the tiny heap gives over A's range (the design's means span about
-  // 15–20° since the eleventh session's change of the last bits of every run, 12–17° before: a
-  // 150-seed heap is chaotic), so that the target moved by the first round's offset (a few
-  // degrees with 3 tiny heaps) stays in reach.
-  c["target"]["mean_deg"] = 17.5;
+  // 15.4–18.9° since the twelfth session's change of the bodies' order in memory, 15–20° after
+  // the eleventh's and 12–17° before: a 150-seed heap is chaotic, and the last bits of every run
+  // changed), so that the target moved by the first round's offset (a few degrees with 3 tiny
+  // heaps) stays in reach. At 17.5° the first round's offset took it out of reach.
+  c["target"]["mean_deg"] = 17.0;
   // 150 seeds make a heap so small that one fill in a few has too few profile points on a side
   // to measure; this test is about the rounds, so such a run is left out, not fatal.
   c["on_failure"] = "continue";
@@ -323,9 +324,13 @@ TEST_CASE("calibrate: a verification round that misses moves the point by the of
   CHECK(second != first);
   // The second point is where the surface predicts the target less the first round's offset.
   const double offset = rounds[0]["mean_deg"].get<double>() - rounds[0]["predicted_deg"].get<double>();
-  CHECK(rounds[1]["predicted_deg"].get<double>() == doctest::Approx(17.5 - offset).epsilon(1e-6));
-  // The report's verification and the calibrated config are the last round's.
-  CHECK(report["verification"]["seeds"] == json::array({1004, 1005, 1006}));
+  CHECK(rounds[1]["predicted_deg"].get<double>() == doctest::Approx(17.0 - offset).epsilon(1e-6));
+  // The report's verification and the calibrated config are the last round's: seeds 1004–1006,
+  // less a run left out.
+  const auto& seeds = report["verification"]["seeds"];
+  CHECK(seeds.size() == rounds[1]["n"].get<std::size_t>());
+  CHECK(seeds.size() >= 2);
+  for (const auto& seed : seeds) CHECK((seed.get<int>() >= 1004 && seed.get<int>() <= 1006));
   CHECK(report["verification"]["mean_deg"] == rounds[1]["mean_deg"]);
   CHECK(report["calibrated"]["/seed_seed/static_friction"].get<double>() == doctest::Approx(second));
   CHECK(readWhole(workdir / "report.md").find("Verification rounds") != std::string::npos);
