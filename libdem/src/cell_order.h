@@ -1,6 +1,6 @@
-// The order of the spatial re-sort (spatial_order.cpp): the cells of the list's grid in
-// lexicographic order, its longest axis slowest and its shortest fastest, as LAMMPS sorts its
-// atoms by bin.
+// The order of the spatial re-sort (spatial_order.cpp): the cells of a grid over the bodies (half
+// the list's cells) in lexicographic order, its longest axis slowest and its shortest fastest, as
+// LAMMPS sorts its atoms by bin.
 //
 // Why not a space-filling curve: the contact pass walks the bodies in memory order, and a row's
 // partners lie in the sphere's own cell and the cells next to it. In this order those are at

@@ -36,15 +36,21 @@ void permute(std::vector<T>& v, const std::vector<std::uint32_t>& from) {
 bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell, const std::array<long, 3>& dims) {
   const std::size_t nb = bodies.size(), ns = spheres.size();
   if (nb < 2) return false;
-  // New order: by the key of the body's cell, ties by the current slot (stable). A clump's centre
-  // of mass may lie just outside its spheres' grid: it takes the nearest cell.
-  const CellOrder order = CellOrder::of(dims);
+  // New order: by the key of the body's cell, ties by the current slot (stable). The key's grid
+  // halves the list's cells, so that within a list cell, too, the order follows space and not the
+  // order the bodies came in: a shuffled lattice then runs as fast as one added in order
+  // (docs/PERFORMANCE.md, twelfth session). A clump's centre of mass may lie just outside its
+  // spheres' grid: it takes the nearest cell.
+  constexpr long split = 2;
+  std::array<long, 3> keyDims = dims;
+  for (long& d : keyDims) d *= split;
+  const CellOrder order = CellOrder::of(keyDims);
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(nb);
-  const double invCell = 1 / cell;
+  const double invCell = split / cell;
   for (std::size_t b = 0; b < nb; ++b) {
     const Eigen::Vector3d c = (bodies.x[b] - lo) * invCell;
     std::array<long, 3> at{};
-    for (int a = 0; a < 3; ++a) at[a] = std::clamp(static_cast<long>(std::max(c[a], 0.0)), 0L, dims[a] - 1);
+    for (int a = 0; a < 3; ++a) at[a] = std::clamp(static_cast<long>(std::max(c[a], 0.0)), 0L, keyDims[a] - 1);
     keyed[b] = {order.key(at), static_cast<std::uint32_t>(b)};
   }
   std::sort(keyed.begin(), keyed.end());

@@ -258,8 +258,9 @@ struct World::Impl {
   bool wallsMovedOn() const;  // a wall is more than half the skin from wallPointAtNear, or new
   void buildList();           // cell grid and Verlet list, history carried over
   void findColumnRows();      // PairList::firstColumnRow and lastColumnRow from the rows
-  /// Puts bodies and spheres in the order of their cells (cell_order.h; lo, cell, dims: the
-  /// list's grid) and renumbers the old list in oldPairs; false if the order was already right.
+  /// Puts bodies and spheres in the order of their cells (cell_order.h) on a grid of half the
+  /// list's cells (lo, cell, dims: the list's grid) and renumbers the old list in oldPairs; false
+  /// if the order was already right.
   bool reorderBodies(const Eigen::Vector3d& lo, double cell, const std::array<long, 3>& dims);
   std::size_t slotOfBody(std::size_t body) const;      // throws std::out_of_range
   std::size_t slotOfSphere(std::size_t sphere) const;  // throws std::out_of_range
