@@ -50,7 +50,7 @@ bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell, const st
   for (std::size_t b = 0; b < nb; ++b) {
     const Eigen::Vector3d c = (bodies.x[b] - lo) * invCell;
     std::array<long, 3> at{};
-    for (int a = 0; a < 3; ++a) at[a] = std::clamp(static_cast<long>(std::max(c[a], 0.0)), 0L, keyDims[a] - 1);
+    for (int a = 0; a < 3; ++a) at[a] = static_cast<long>(std::clamp(c[a], 0.0, static_cast<double>(keyDims[a] - 1)));
     keyed[b] = {order.key(at), static_cast<std::uint32_t>(b)};
   }
   std::sort(keyed.begin(), keyed.end());
