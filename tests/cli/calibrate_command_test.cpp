@@ -304,11 +304,11 @@ TEST_CASE("calibrate: a verification round that misses moves the point by the of
   auto c = tinyCalibration();
   c["surface"] = {{"design", "grid"}};
   c["verification"] = {{"repeats", 3}, {"rounds", 2}, {"tolerance_pct", 1e-6}};
-  // Near the middle of what the tiny heap gives over A's range (the design's means span about
-  // 15.4–18.9° since the twelfth session's change of the bodies' order in memory, 15–20° after
-  // the eleventh's and 12–17° before: a 150-seed heap is chaotic, and the last bits of every run
-  // changed), so that the target moved by the first round's offset (a few degrees with 3 tiny
-  // heaps) stays in reach. At 17.5° the first round's offset took it out of reach.
+  // Near the middle of what the tiny heap gives over A's range (the surface grid's means span
+  // about 15.7–18.5° since the twelfth session's change of the bodies' order in memory, 15–20°
+  // after the eleventh's and 12–17° before: a 150-seed heap is chaotic, and the last bits of
+  // every run changed), so that the target moved by the first round's offset (a few degrees with
+  // 3 tiny heaps) stays in reach. At 17.5° the first round's offset once took it out of reach.
   c["target"]["mean_deg"] = 17.0;
   // 150 seeds make a heap so small that one fill in a few has too few profile points on a side
   // to measure; this test is about the rounds, so such a run is left out, not fatal.
@@ -326,11 +326,16 @@ TEST_CASE("calibrate: a verification round that misses moves the point by the of
   const double offset = rounds[0]["mean_deg"].get<double>() - rounds[0]["predicted_deg"].get<double>();
   CHECK(rounds[1]["predicted_deg"].get<double>() == doctest::Approx(17.0 - offset).epsilon(1e-6));
   // The report's verification and the calibrated config are the last round's: seeds 1004–1006,
-  // less a run left out.
-  const auto& seeds = report["verification"]["seeds"];
-  CHECK(seeds.size() == rounds[1]["n"].get<std::size_t>());
+  // less any run of that round left out (failed_runs names it by its index in the stage).
+  json seeds = json::array();
+  for (int i = 0; i < 3; ++i) {
+    bool failed = false;
+    for (const auto& f : report["failed_runs"]) failed = failed || (f["stage"] == "verification-2" && f["index"] == i);
+    if (!failed) seeds.push_back(1004 + i);
+  }
+  CHECK(report["verification"]["seeds"] == seeds);
+  CHECK(rounds[1]["n"].get<std::size_t>() == seeds.size());
   CHECK(seeds.size() >= 2);
-  for (const auto& seed : seeds) CHECK((seed.get<int>() >= 1004 && seed.get<int>() <= 1006));
   CHECK(report["verification"]["mean_deg"] == rounds[1]["mean_deg"]);
   CHECK(report["calibrated"]["/seed_seed/static_friction"].get<double>() == doctest::Approx(second));
   CHECK(readWhole(workdir / "report.md").find("Verification rounds") != std::string::npos);
@@ -344,9 +349,12 @@ TEST_CASE("calibrate: the surface grid reuses the ascent's runs even where centr
   c["factors"][0]["low"] = 0.27;
   c["factors"][0]["high"] = 0.60;
   c["ascent"]["steps"] = 5;
-  // Inside the grid's range of tiny-heap means (about 16.9–19.9° since the eleventh session's
-  // change of the solver's last bits; the 16.5° of before fell just below it), which the
-  // solve needs; the reuse is what this test is about.
+  // Within what the grid's fitted surface reaches, which the solve needs; the reuse is what this
+  // test is about. The grid lies around the ascent step nearest the target, so the range moves
+  // with the target and with the solver's last bits: its run means were 16.9–19.9° after the
+  // eleventh session's change (the 16.5° of before fell below it), and 18.1–23.5° after the
+  // twelfth's, whose fitted surface still reaches 18.0° (20.5° moves the grid to 14.7–20.1°,
+  // which does not reach it).
   c["target"]["mean_deg"] = 18.0;
   c["surface"] = {{"design", "grid"}};
   c["verification"] = {{"skip", true}};
