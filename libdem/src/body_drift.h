@@ -13,18 +13,26 @@ namespace dem {
 
 namespace drift_detail {
 
-// Rotation about principal axis k by the angle φ = h L_k / I_k: the body turns by +φ, the body
+// Rotation about principal axis K by the angle φ = h L_K / I_K: the body turns by +φ, the body
 // components of L by −φ. Only the half angle's sine and cosine are evaluated; those of φ follow.
-inline void rotateAbout(int k, double h, Eigen::Quaterniond& q, Eigen::Vector3d& lBody, const Eigen::Vector3d& invI) {
-  const SinCos half = sinCos(0.5 * h * lBody[k] * invI[k]);
+// The five turns of a drift are one chain of dependent operations. With the axis a template
+// argument and q r written out for r = (cos φ/2, sin φ/2 e_K), L and q stay in registers through
+// the chain instead of going through memory at each indexed access. Each term left out of the
+// product is an exact zero, so the bits are those of Eigen's full product.
+template <int K>
+[[gnu::always_inline]] inline void rotateAbout(double h, Eigen::Quaterniond& q, Eigen::Vector3d& lBody,
+                                               const Eigen::Vector3d& invI) {
+  const SinCos half = sinCos(0.5 * h * lBody[K] * invI[K]);
   const double c = half.cos * half.cos - half.sin * half.sin, s = 2 * half.sin * half.cos;
-  const int a = (k + 1) % 3, b = (k + 2) % 3;
+  constexpr int a = (K + 1) % 3, b = (K + 2) % 3;
   const double la = lBody[a], lb = lBody[b];
   lBody[a] = c * la + s * lb;
   lBody[b] = -s * la + c * lb;
-  Eigen::Quaterniond r(half.cos, 0, 0, 0);
-  r.vec()[k] = half.sin;
-  q = q * r;
+  const double qw = q.w(), qk = q.vec()[K], qa = q.vec()[a], qb = q.vec()[b];
+  q.w() = qw * half.cos - qk * half.sin;
+  q.vec()[K] = qk * half.cos + qw * half.sin;
+  q.vec()[a] = qa * half.cos + qb * half.sin;
+  q.vec()[b] = qb * half.cos - qa * half.sin;
 }
 
 // A single sphere's orientation after a drift by h at the constant ω = L / I: one exact rotation by
@@ -97,11 +105,11 @@ inline bool World::Impl::driftBody(std::size_t b, const DriftStep& d, const Body
   const std::uint32_t s0 = bodies.firstSphere[b];
   Eigen::Quaterniond q = bodies.q[b];
   Eigen::Vector3d lBody = bodies.rot[b].transpose() * bodies.L[b];
-  drift_detail::rotateAbout(0, 0.5 * h, q, lBody, invI);
-  drift_detail::rotateAbout(1, 0.5 * h, q, lBody, invI);
-  drift_detail::rotateAbout(2, h, q, lBody, invI);
-  drift_detail::rotateAbout(1, 0.5 * h, q, lBody, invI);
-  drift_detail::rotateAbout(0, 0.5 * h, q, lBody, invI);
+  drift_detail::rotateAbout<0>(0.5 * h, q, lBody, invI);
+  drift_detail::rotateAbout<1>(0.5 * h, q, lBody, invI);
+  drift_detail::rotateAbout<2>(h, q, lBody, invI);
+  drift_detail::rotateAbout<1>(0.5 * h, q, lBody, invI);
+  drift_detail::rotateAbout<0>(0.5 * h, q, lBody, invI);
   q.normalize();
   bodies.q[b] = q;
   const Eigen::Matrix3d rot = q.toRotationMatrix();

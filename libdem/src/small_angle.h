@@ -20,7 +20,7 @@ inline double cosSeries(double t2) {
   return 1 - t2 * 0.5 * (1 - t2 * (1.0 / 12) * (1 - t2 * (1.0 / 30) * (1 - t2 * (1.0 / 56) * (1 - t2 * (1.0 / 90)))));
 }
 
-inline SinCos sinCos(double t) {
+[[gnu::always_inline]] inline SinCos sinCos(double t) {
   const double t2 = t * t;
   // |t| ≤ 1e-3 (the common case): to t⁵ and t⁶, the first dropped terms below 1e-22.
   if (t2 <= 1e-6)
