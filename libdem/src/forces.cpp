@@ -13,8 +13,8 @@
 // Within World::advance a kicked body also drifts on into the next step in the same pass: no
 // later contact of this step reads it, and the separate drift pass with its fork and join, and
 // the imbalance of its own, is saved. The steps up to the next list rebuild run in one parallel
-// region: the threads meet between two steps at a spin barrier, where the master counts the step
-// and moves the walls, instead of a fork and a join of the OpenMP runtime per step.
+// region: the threads meet between two steps at a spin barrier, where the last to arrive counts
+// the step and moves the walls, instead of a fork and a join of the OpenMP runtime per step.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -353,7 +353,7 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
     if (parts > 1) t.seconds = std::chrono::duration<double>(clock::now() - blockBegin - waited).count();
     tally[k] = t;
   };
-  // The master's part between the steps: the blocks' tallies in block order (the first unstable
+  // The serial part between the steps: the blocks' tallies in block order (the first unstable
   // body is then the lowest), the step counted and the walls moved on; it says whether the batch
   // ends here: at its last step, before a list rebuild, or at an unstable body.
   auto closeStep = [&](std::int64_t s) {
@@ -399,15 +399,14 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
         prepareStep(s + 1);
         continue;
       }
-      // Every block of the step is done; the master closes it while the others wait, then all
-      // go on or all stop.
+      // Every block of the step is done: the last thread to finish closes it while the others
+      // wait, then all go on or all stop. The closing thread reads the others' tallies and
+      // writes what all read next (walls, drift step, stop) before the barrier releases them.
       const clock::time_point contactsDone = clock::now();
-      barrier.wait(static_cast<int>(stride), policy);
-      if (master) {
+      barrier.waitAfter(static_cast<int>(stride), policy, [&] {
         stop = closeStep(s);
         if (!stop) prepareStep(s + 1);
-      }
-      barrier.wait(static_cast<int>(stride), policy);
+      });
       if (master) {
         profile.contacts += sec(stepBegin, contactsDone);
         profile.gather += sec(contactsDone, clock::now());

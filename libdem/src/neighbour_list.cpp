@@ -101,10 +101,13 @@ void World::Impl::buildList() {
 
   // One search pass: each thread collects the rows of a contiguous block of spheres into its
   // own buffer (rows sorted by j), then, once the row offsets are known, copies them into the
-  // list and carries the history over. The list does not depend on the thread count.
+  // list and carries the history over. The transpose and the per-sphere tables after it run on
+  // the same blocks of rows. The list does not depend on the thread count.
   pairs.rowStart.assign(n + 1, 0);
   const int nt = parallel() ? threads() : 1;
   if (rowScratch.size() < static_cast<std::size_t>(nt)) rowScratch.resize(static_cast<std::size_t>(nt));
+  if (columnScratch.size() < static_cast<std::size_t>(nt)) columnScratch.resize(static_cast<std::size_t>(nt));
+  const std::size_t nb = bodies.size();
 #pragma omp parallel num_threads(nt)
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
@@ -129,10 +132,16 @@ void World::Impl::buildList() {
       pairs.rollingSpring.resize(rollingSprings() ? total : 0);
       pairs.reduced.resize(total);
       pairs.touching.resize(total);
+      pairs.pairCol.resize(total);
+      pairs.colResult.resize(total);
+      pairs.colStart.resize(n + 1);
+      pairs.firstColumnRow.resize(nb);
+      pairs.lastColumnRow.resize(nb);
+      wallNear.resize(n);
     }
+    const std::uint32_t pairBegin = pairs.rowStart[lo], pairEnd = pairs.rowStart[hi];
     if (hi > lo)
-      std::copy(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(used),
-                pairs.j.begin() + pairs.rowStart[lo]);
+      std::copy(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(used), pairs.j.begin() + pairBegin);
     const bool rolling = rollingSprings();
     for (std::size_t i = lo; i < hi; ++i) {
       // Carry the history of pairs that were in the old list (both rows sorted: a merge).
@@ -158,25 +167,55 @@ void World::Impl::buildList() {
         }
       }
     }
-  }
-  const std::size_t total = pairs.rowStart[n];
-  // Transpose: for each sphere, the column slots of the pairs in which it is j, in pair order;
-  // and per body the lowest row that writes one of them (rows are visited in increasing i).
-  pairs.colStart.assign(n + 1, 0);
-  for (std::size_t p = 0; p < total; ++p) ++pairs.colStart[pairs.j[p] + 1];
-  for (std::size_t s = 0; s < n; ++s) pairs.colStart[s + 1] += pairs.colStart[s];
-  pairs.pairCol.resize(total);
-  pairs.colResult.assign(total, {});
-  rowCount.assign(pairs.colStart.begin(), pairs.colStart.end() - 1);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p) {
-      const std::uint32_t j = pairs.j[p], k = rowCount[j]++;
-      pairs.pairCol[p] = k;
+    // Transpose: for each sphere, the column slots of the pairs in which it is j, in pair order;
+    // per body the lowest and highest row that writes one of them. Each thread counts the columns
+    // of its rows; a sphere's slots for the rows of thread t then begin after those of the lower
+    // threads, so every slot is where a serial pass in row order puts it.
+    ColumnScratch& mine = columnScratch[t].value;
+    mine.cursor.assign(n, 0);
+    mine.firstRow.assign(nb, static_cast<std::uint32_t>(n));
+    mine.lastRow.assign(nb, 0);
+    for (std::size_t i = lo; i < hi; ++i)
+      for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p) {
+        const std::uint32_t j = pairs.j[p], b = spheres.body[j], row = static_cast<std::uint32_t>(i);
+        ++mine.cursor[j];
+        if (mine.firstRow[b] == n) mine.firstRow[b] = row;
+        mine.lastRow[b] = row;
+      }
+#pragma omp barrier
+#pragma omp single
+    {
+      pairs.colStart[0] = 0;
+      for (std::size_t s = 0; s < n; ++s) {
+        std::uint32_t next = pairs.colStart[s];
+        for (std::size_t u = 0; u < team; ++u) {
+          const std::uint32_t count = columnScratch[u].value.cursor[s];
+          columnScratch[u].value.cursor[s] = next;
+          next += count;
+        }
+        pairs.colStart[s + 1] = next;
+      }
+      for (std::size_t b = 0; b < nb; ++b) {
+        std::uint32_t first = static_cast<std::uint32_t>(n), last = 0;
+        for (std::size_t u = 0; u < team; ++u) {
+          first = std::min(first, columnScratch[u].value.firstRow[b]);
+          last = std::max(last, columnScratch[u].value.lastRow[b]);
+        }
+        pairs.firstColumnRow[b] = first;
+        pairs.lastColumnRow[b] = last;
+      }
     }
-  findColumnRows();
-  std::copy(spheres.x.begin(), spheres.x.end(), spheres.xRef.begin());
+    for (std::size_t i = lo; i < hi; ++i)
+      for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p)
+        pairs.pairCol[p] = mine.cursor[pairs.j[p]]++;
+    std::fill(pairs.colResult.begin() + pairBegin, pairs.colResult.begin() + pairEnd, PairList::ColumnResult{});
+    std::copy(spheres.x.begin() + static_cast<std::ptrdiff_t>(lo), spheres.x.begin() + static_cast<std::ptrdiff_t>(hi),
+              spheres.xRef.begin() + static_cast<std::ptrdiff_t>(lo));
+    for (std::size_t s = lo; s < hi; ++s) wallNear[s] = nearAWall(s);
+  }
   listValid = true;
-  findWallNear();
+  wallPointAtNear.resize(walls.size());
+  for (std::size_t k = 0; k < walls.size(); ++k) wallPointAtNear[k] = walls[k].point;
   partitionBodies(parallel() ? static_cast<std::size_t>(threads()) : 1);
 }
 
@@ -201,34 +240,37 @@ bool World::Impl::wallsMovedOn() const {
 }
 
 void World::Impl::findWallNear() {
+  const std::size_t n = spheres.size(), nw = walls.size();
+  wallNear.resize(n);
+  for (std::size_t s = 0; s < n; ++s) wallNear[s] = nearAWall(s);
+  wallPointAtNear.resize(nw);
+  for (std::size_t k = 0; k < nw; ++k) wallPointAtNear[k] = walls[k].point;
+}
+
+bool World::Impl::nearAWall(std::size_t s) const {
   // Until the next list build a sphere stays within half the skin of xRef, and until the next
   // call a wall within half the skin of where it is now: a sphere whose gap to every wall is
   // larger than the skin cannot touch one before then.
-  const std::size_t n = spheres.size(), nw = walls.size();
+  const std::size_t nw = walls.size();
   const double margin = skin;
-  wallNear.assign(n, 0);
-  for (std::size_t s = 0; s < n; ++s) {
-    const Eigen::Vector3d& x = spheres.xRef[s];
-    const double r = spheres.r[s];
-    bool near = false;
-    for (std::size_t k = 0; k < nw && !near; ++k) {
-      const Wall& wall = walls[k];
-      near = wallTouching[s * wallStride + k] != 0;
-      if (wall.kind == WallKind::plane) {
-        near = near || (x - wall.point).dot(wall.normal) < r + margin;  // behind the plane too
-      } else {
-        // The inner face between the rims, as wallContacts tests it, widened by the margin.
-        const double z = x.z() - wall.point.z();
-        const double dx = x.x() - wall.point.x(), dy = x.y() - wall.point.y();
-        const double rho = std::sqrt(dx * dx + dy * dy);  // std::hypot: a third of this function's time
-        near = near || (z >= -margin && z <= wall.height + margin && rho < wall.radius + margin &&
-                        rho > wall.radius - r - margin);
-      }
+  const Eigen::Vector3d& x = spheres.xRef[s];
+  const double r = spheres.r[s];
+  bool near = false;
+  for (std::size_t k = 0; k < nw && !near; ++k) {
+    const Wall& wall = walls[k];
+    near = wallTouching[s * wallStride + k] != 0;
+    if (wall.kind == WallKind::plane) {
+      near = near || (x - wall.point).dot(wall.normal) < r + margin;  // behind the plane too
+    } else {
+      // The inner face between the rims, as wallContacts tests it, widened by the margin.
+      const double z = x.z() - wall.point.z();
+      const double dx = x.x() - wall.point.x(), dy = x.y() - wall.point.y();
+      const double rho = std::sqrt(dx * dx + dy * dy);  // std::hypot: a third of this function's time
+      near = near || (z >= -margin && z <= wall.height + margin && rho < wall.radius + margin &&
+                      rho > wall.radius - r - margin);
     }
-    wallNear[s] = near;
   }
-  wallPointAtNear.resize(nw);
-  for (std::size_t k = 0; k < nw; ++k) wallPointAtNear[k] = walls[k].point;
+  return near;
 }
 
 }  // namespace dem

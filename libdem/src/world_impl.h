@@ -159,9 +159,16 @@ struct SpinBarrier {
   alignas(64) std::atomic<int> arrived{0};
   alignas(64) std::atomic<unsigned> generation{0};
   void wait(int team, WaitPolicy policy) {
+    waitAfter(team, policy, [] {});
+  }
+  /// The last of the team to arrive runs `last` before it lets the others go: one meeting where a
+  /// wait, a serial part and a second wait would take two.
+  template <class Last>
+  void waitAfter(int team, WaitPolicy policy, Last&& last) {
     const unsigned gen = generation.load(std::memory_order_acquire);
     if (arrived.fetch_add(1, std::memory_order_acq_rel) + 1 == team) {
       arrived.store(0, std::memory_order_relaxed);
+      last();
       generation.store(gen + 1, std::memory_order_release);
       if (policy == WaitPolicy::passive) generation.notify_all();
       return;
@@ -196,6 +203,12 @@ struct World::Impl {
   std::vector<std::uint32_t> cellStart, cellSphere, sphereCell, rowCount;  // neighbour search scratch
   /// Per thread: the rows of the list build (only ever grown, the rows in use counted apart).
   std::vector<OwnCacheLine<std::vector<std::uint32_t>>> rowScratch;
+  /// Per thread, for the list build's transpose over its rows: per sphere its column count, then
+  /// the cursor of its next slot; per body the lowest and highest of the rows that write one.
+  struct ColumnScratch {
+    std::vector<std::uint32_t> cursor, firstRow, lastRow;
+  };
+  std::vector<OwnCacheLine<ColumnScratch>> columnScratch;
   // Public numbering (order added) against storage slots, changed by the spatial re-sort.
   std::vector<std::uint32_t> bodyId, bodySlot, sphereId, sphereSlot;  ///< slot → id, id → slot
   std::int64_t rebuildsSinceSort = 0;
@@ -254,10 +267,11 @@ struct World::Impl {
     for (Wall& w : walls) w.point += dt * w.velocity;
     if (wallsMovedOn()) findWallNear();
   }
-  void findWallNear();        // neighbour_list.cpp
-  bool wallsMovedOn() const;  // a wall is more than half the skin from wallPointAtNear, or new
-  void buildList();           // cell grid and Verlet list, history carried over
-  void findColumnRows();      // PairList::firstColumnRow and lastColumnRow from the rows
+  void findWallNear();                  // neighbour_list.cpp
+  bool nearAWall(std::size_t s) const;  // sphere s's entry of wallNear
+  bool wallsMovedOn() const;            // a wall is more than half the skin from wallPointAtNear, or new
+  void buildList();                     // cell grid and Verlet list, history carried over
+  void findColumnRows();                // PairList::firstColumnRow and lastColumnRow from the rows
   /// Puts bodies and spheres in the order of their cells (cell_order.h) on a grid of half the
   /// list's cells (lo, cell, dims: the list's grid) and renumbers the old list in oldPairs; false
   /// if the order was already right.
