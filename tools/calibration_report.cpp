@@ -298,15 +298,21 @@ Section verificationSection(const json& v, const fs::path& plots, json& report) 
   const json rounds = v.value("rounds", json::array());
   if (rounds.size() > 1) {
     Table t{"Verification rounds (each moves the point by the level offset the previous one measured)",
-            {"round", "point", "predicted [deg]", "mean [deg]", "SD [deg]", "n", "relative error of the mean %"},
+            {"round", "point", "predicted [deg]", "mean [deg]", "SD [deg]", "n", "relative error of the mean %",
+             "point's place"},
             {}};
     for (const auto& r : rounds) {
       std::string point;
       for (const auto& x : r["point"]) point += (point.empty() ? "" : ", ") + num(x, "%.4f");
-      t.rows.push_back({r["round"].dump(), point, num(r["predicted_deg"], "%.2f"), num(r["mean_deg"], "%.2f"),
-                        num(r["sd_deg"], "%.2f"), r["n"].dump(), num(r["mean_relative_error_pct"], "%.2f")});
+      t.rows.push_back(
+          {r["round"].dump(), point, num(r["predicted_deg"], "%.2f"), num(r["mean_deg"], "%.2f"),
+           num(r["sd_deg"], "%.2f"), r["n"].dump(), num(r["mean_relative_error_pct"], "%.2f"),
+           r.value("beyond_surface_box", false) ? "beyond the surface's box (extrapolated)" : "in the box"});
     }
     sec.tables.push_back(t);
+    if (rounds.back().contains("not_moved"))
+      sec.text.push_back("The point could not move after round " + rounds.back()["round"].dump() + ": " +
+                         rounds.back()["not_moved"].get<std::string>() + ".");
     sec.text.push_back("Rounds stop once the mean is within " + num(v["tolerance_pct"], "%.3g") +
                        " % of the target, or after the configured number; the tables below are the last round's.");
   }

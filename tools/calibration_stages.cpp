@@ -165,6 +165,44 @@ void solveSurface(SurfaceAnalysis& s, const std::vector<doe::Factor>& surface, d
   s.predicted = s.model.predict(s.chosen);
 }
 
+std::vector<doe::Factor> widenedBox(const std::vector<doe::Factor>& box, const std::vector<doe::Factor>& limits) {
+  if (limits.size() != box.size()) throw std::invalid_argument("widenedBox: one limit per factor of the box");
+  std::vector<doe::Factor> wide;
+  for (std::size_t i = 0; i < box.size(); ++i) {
+    const double lo = std::min(limits[i].low, limits[i].high), hi = std::max(limits[i].low, limits[i].high);
+    const double step = std::abs(box[i].halfWidth());
+    const double low = std::min(box[i].low, box[i].high), high = std::max(box[i].low, box[i].high);
+    wide.push_back({box[i].name, std::max(lo, low - step), std::min(hi, high + step)});
+  }
+  return wide;
+}
+
+bool solveForRound(SurfaceAnalysis& s, const std::vector<doe::Factor>& box, const std::vector<doe::Factor>& limits,
+                   double target, const SolveRule& rule) {
+  try {
+    solveSurface(s, box, target, rule);
+    return false;
+  } catch (const std::runtime_error& inBox) {
+    const auto wide = widenedBox(box, limits);
+    bool wider = false;
+    for (std::size_t i = 0; i < box.size(); ++i)
+      wider =
+          wider || wide[i].low < std::min(box[i].low, box[i].high) || wide[i].high > std::max(box[i].low, box[i].high);
+    if (!wider) throw;
+    try {
+      solveSurface(s, wide, target, rule);
+      return true;
+    } catch (const std::runtime_error&) {
+      std::ostringstream m;
+      m << inBox.what() << ", nor inside the box widened by half its width on each side (";
+      for (std::size_t i = 0; i < wide.size(); ++i)
+        m << (i ? ", " : "") << wide[i].name << " " << wide[i].low << " to " << wide[i].high;
+      m << ")";
+      throw std::runtime_error(m.str());
+    }
+  }
+}
+
 Verification verify(const std::vector<double>& simulated, const TargetSample& target, double alpha) {
   if (simulated.size() < 2) throw std::invalid_argument("verification needs at least 2 simulated repeats");
   Verification v;

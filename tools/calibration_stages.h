@@ -93,6 +93,17 @@ struct DesignRuns {
 /// curve, the chosen point and its prediction; throws as analyzeSurface when it is out of reach.
 void solveSurface(SurfaceAnalysis& s, const std::vector<doe::Factor>& surface, double target, const SolveRule& rule);
 
+/// The surface's box widened for a target that it cannot reach: each factor's range grows by its
+/// half-width on both sides, within that factor's limits (the config's low and high).
+std::vector<doe::Factor> widenedBox(const std::vector<doe::Factor>& box, const std::vector<doe::Factor>& limits);
+
+/// A verification round's solve: the surface solved again for `target` inside its design's box, or,
+/// where the box cannot reach it, inside widenedBox(box, limits), where the quadratic is
+/// extrapolated (the next round measures that point). Returns true for the widened box; throws as
+/// solveSurface, naming both boxes, when neither reaches the target.
+bool solveForRound(SurfaceAnalysis& s, const std::vector<doe::Factor>& box, const std::vector<doe::Factor>& limits,
+                   double target, const SolveRule& rule);
+
 /// The physical measurement the calibration aims at.
 struct TargetSample {
   double mean = 0;             ///< [deg]

@@ -289,6 +289,9 @@ class Calibration {
   // round whose mean misses the target by more than "tolerance_pct" moves the point: the surface's
   // level is taken as off by what the round measured (mean − prediction), and the surface is
   // solved again for the target minus that offset; the next round verifies there with new seeds.
+  // Where the design's box cannot reach that target, the box widened by half its width on each
+  // side (within the factors' ranges) is tried: a fit whose best point lies on the box's edge
+  // would otherwise be stuck there, and the next round measures the extrapolated point.
   // The report's verification is the last round's. Returns the verified point.
   std::vector<double> verification(std::vector<double> point) {
     const json& v = c_.verification;
@@ -301,6 +304,7 @@ class Calibration {
     const int rounds = v["rounds"];
     const double alpha = v["alpha"], tolerance = v["tolerance_pct"];
     json roundsJson = json::array();
+    bool beyondBox = false;  // the round's point lies outside the surface design's box
     for (int round = 0;; ++round) {
       std::vector<json> points;
       std::vector<unsigned> seeds;
@@ -332,14 +336,17 @@ class Calibration {
                             {"mean_deg", r.mean},
                             {"sd_deg", r.sd},
                             {"n", values.size()},
-                            {"mean_relative_error_pct", r.meanRelativeErrorPct}});
+                            {"mean_relative_error_pct", r.meanRelativeErrorPct},
+                            {"beyond_surface_box", beyondBox}});
       report_["verification"] = verificationJson(r, values, kept, c_.target, alpha);
       report_["verification"]["rendered"] = points.front()["output"]["render"];
       report_["verification"]["runs"] = heaps;
       if (round + 1 >= rounds || r.meanRelativeErrorPct <= tolerance || !fit_) break;
       SurfaceAnalysis moved = fit_->analysis;
+      std::vector<doe::Factor> limits;
+      for (const auto i : fit_->significant) limits.push_back(c_.factors[i].factor);
       try {
-        solveSurface(moved, fit_->box, c_.target.mean - (r.mean - predicted), fit_->rule);
+        beyondBox = solveForRound(moved, fit_->box, limits, c_.target.mean - (r.mean - predicted), fit_->rule);
       } catch (const std::exception& e) {
         roundsJson.back()["not_moved"] = e.what();
         break;

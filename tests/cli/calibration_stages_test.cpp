@@ -126,3 +126,64 @@ TEST_CASE("calibrate stages: verification statistics on Table 14's SH361 repeats
   CHECK(v.meanRelativeErrorPct == doctest::Approx(100 * (mean - 19.54) / 19.54));
   CHECK(v.relativeErrorPct[0] == doctest::Approx(0.256).epsilon(0.01));  // Table 14 prints 0.26
 }
+
+TEST_CASE(
+    "calibrate stages: a round's target beyond the surface's box is solved in the box widened within the limits") {
+  doe::Matrix actual;
+  std::vector<double> y;
+  for (const auto& r : readCsv("response_surface_table11.csv")) {
+    actual.push_back({std::stod(r[3]), std::stod(r[4])});
+    y.push_back(std::stod(r[5]));
+  }
+  const std::vector<doe::Factor> box{{"A", 0.270, 0.402}, {"B", 0.0, 0.08}};
+  const std::vector<doe::Factor> limits{sh361Factors()[0], sh361Factors()[1]};  // Table 7
+  // Half a width more on each side, except where Table 7's range ends.
+  const auto wide = repose::cli::widenedBox(box, limits);
+  CHECK(wide[0].low == doctest::Approx(0.27));
+  CHECK(wide[0].high == doctest::Approx(0.468));
+  CHECK(wide[1].low == doctest::Approx(0.0));
+  CHECK(wide[1].high == doctest::Approx(0.12));
+
+  const auto fitted = repose::cli::analyzeSurface(box, actual, y, 19.54, {});
+  auto largest = [&](const std::vector<doe::Factor>& b) {
+    double m = -1e300;
+    for (int i = 0; i <= 200; ++i)
+      for (int j = 0; j <= 200; ++j)
+        m = std::max(m, fitted.model.predict({b[0].low + (b[0].high - b[0].low) * i / 200,
+                                              b[1].low + (b[1].high - b[1].low) * j / 200}));
+    return m;
+  };
+  const double inBox = largest(box), inWide = largest(wide);
+  REQUIRE(inWide > inBox + 0.5);  // the widened box reaches higher angles than the design's
+
+  // A target the box reaches is solved in the box, as before.
+  auto s = fitted;
+  CHECK_FALSE(repose::cli::solveForRound(s, box, limits, 19.54, {}));
+  CHECK(s.predicted == doctest::Approx(19.54).epsilon(1e-6));
+
+  // One between the two maxima only in the widened box: the chosen point lies outside the design's
+  // box and inside the widened one, on the target.
+  const double beyond = 0.5 * (inBox + inWide);
+  s = fitted;
+  CHECK_THROWS_AS(repose::cli::solveSurface(s, box, beyond, {}), std::runtime_error);
+  s = fitted;
+  CHECK(repose::cli::solveForRound(s, box, limits, beyond, {}));
+  CHECK(s.predicted == doctest::Approx(beyond).epsilon(1e-6));
+  bool outside = false;
+  for (std::size_t k = 0; k < 2; ++k) {
+    CHECK(s.chosen[k] >= wide[k].low - 1e-12);
+    CHECK(s.chosen[k] <= wide[k].high + 1e-12);
+    outside = outside || s.chosen[k] < box[k].low || s.chosen[k] > box[k].high;
+  }
+  CHECK(outside);
+
+  // Out of reach of both: the error names the widened box too.
+  s = fitted;
+  CHECK_THROWS_WITH_AS(repose::cli::solveForRound(s, box, limits, inWide + 5, {}),
+                       doctest::Contains("nor inside the box widened by half its width on each side (A 0.27 to 0.468"),
+                       std::runtime_error);
+  // A box already at its limits is not widened: the box's own error.
+  s = fitted;
+  CHECK_THROWS_WITH_AS(repose::cli::solveForRound(s, box, box, beyond, {}),
+                       doctest::Contains("inside the design's box"), std::runtime_error);
+}
