@@ -2,6 +2,7 @@
 // the stage analysis is a pure function of (design, responses), so no simulation is needed.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <doctest/doctest.h>
 
@@ -23,6 +24,17 @@ std::vector<std::vector<std::string>> readCsv(const std::string& name) {
   for (std::size_t r = 0; r < t.rowCount(); ++r)
     for (std::size_t c = 0; c < t.columns().size(); ++c) rows[r].push_back(t.cell(r, c));
   return rows;
+}
+
+// Table 11's response-surface runs: the points (A, B) and their angles.
+std::pair<doe::Matrix, std::vector<double>> table11() {
+  doe::Matrix actual;
+  std::vector<double> y;
+  for (const auto& r : readCsv("response_surface_table11.csv")) {
+    actual.push_back({std::stod(r[3]), std::stod(r[4])});
+    y.push_back(std::stod(r[5]));
+  }
+  return {actual, y};
 }
 
 }  // namespace
@@ -88,12 +100,7 @@ TEST_CASE("calibrate stages: steepest-ascent path and best step as Table 10") {
 }
 
 TEST_CASE("calibrate stages: Table 11 surface and target curve through Table 13's A 0.34, B 0.02") {
-  doe::Matrix actual;
-  std::vector<double> y;
-  for (const auto& r : readCsv("response_surface_table11.csv")) {
-    actual.push_back({std::stod(r[3]), std::stod(r[4])});
-    y.push_back(std::stod(r[5]));
-  }
+  const auto [actual, y] = table11();
   const std::vector<doe::Factor> surface{{"A", 0.270, 0.402}, {"B", 0.0, 0.08}};
   repose::cli::SolveRule rule;
   rule.closestTo = {0.34, std::nullopt};
@@ -129,12 +136,7 @@ TEST_CASE("calibrate stages: verification statistics on Table 14's SH361 repeats
 
 TEST_CASE(
     "calibrate stages: a round's target beyond the surface's box is solved in the box widened within the limits") {
-  doe::Matrix actual;
-  std::vector<double> y;
-  for (const auto& r : readCsv("response_surface_table11.csv")) {
-    actual.push_back({std::stod(r[3]), std::stod(r[4])});
-    y.push_back(std::stod(r[5]));
-  }
+  const auto [actual, y] = table11();
   const std::vector<doe::Factor> box{{"A", 0.270, 0.402}, {"B", 0.0, 0.08}};
   const std::vector<doe::Factor> limits{sh361Factors()[0], sh361Factors()[1]};  // Table 7
   // Half a width more on each side, except where Table 7's range ends.
