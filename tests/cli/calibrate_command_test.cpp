@@ -339,6 +339,18 @@ TEST_CASE("calibrate: a verification round that misses moves the point by the of
   CHECK(report["verification"]["mean_deg"] == rounds[1]["mean_deg"]);
   CHECK(report["calibrated"]["/seed_seed/static_friction"].get<double>() == doctest::Approx(second));
   CHECK(readWhole(workdir / "report.md").find("Verification rounds") != std::string::npos);
+  // Each round says whether its point lies beyond the surface design's box (its runs' extremes):
+  // a second point there is the widened box's extrapolation.
+  double low = 1e300, high = -1e300;
+  for (const auto& run : report["surface"]["design"]["runs"]) {
+    low = std::min(low, run["x"][0].get<double>());
+    high = std::max(high, run["x"][0].get<double>());
+  }
+  for (const auto& round : rounds) {
+    const double x = round["point"][0];
+    CHECK(round["beyond_surface_box"].get<bool>() == (x < low - 1e-12 || x > high + 1e-12));
+  }
+  CHECK(readWhole(workdir / "report.md").find("point's place") != std::string::npos);
   fs::remove_all(dir);
 }
 
