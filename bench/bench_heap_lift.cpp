@@ -11,7 +11,9 @@
 // --parallel-threshold (WorldDef::parallelThreshold: loops over fewer items run on one thread),
 // --interleave N (with --threads T > 1: the lift alternates between 1 and T threads every N steps
 // and times each count apart, so that both see the same mix of heap states and the same minutes
-// of a noisy host; the results do not depend on the thread count, so the heap is the same),
+// of a noisy host; the results do not depend on the thread count, so the heap is the same; the
+// chunks go 1, T, T, 1, 1, T, …, so that neither count always runs the earlier, denser part of
+// each pair),
 // --ceiling (with --interleave: after each chunk on T threads, bench/host_ceiling.h's fp kernel,
 // which shares no data, runs about 0.05 s on 1 thread and then on T: the host's ceiling for any
 // T-thread speedup in the same minutes, printed next to the lift's, with the smallest, median and
@@ -225,7 +227,9 @@ int run(const Options& o) {
   double chunkWall[2] = {0, 0};
   const long chunk = o.interleave > 0 ? o.interleave : steps;
   for (long c = 0, s = 0; s < steps; ++c) {
-    const int which = o.interleave > 0 ? static_cast<int>(c % 2) : 1;
+    // A B B A: a cost that drifts along the lift weighs on both counts alike (with A B A B, A
+    // always ran the earlier chunk of a pair, and a code against itself read up to 1.04).
+    const int which = o.interleave > 0 ? static_cast<int>((c + c / 2) % 2) : 1;
     if (o.interleave > 0) world.setThreads(which == 0 ? 1 : o.threads);
     const long begin = s, end = std::min(steps, s + chunk);
     const auto c0 = std::chrono::steady_clock::now();
