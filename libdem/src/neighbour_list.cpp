@@ -214,8 +214,7 @@ void World::Impl::buildList() {
     for (std::size_t s = lo; s < hi; ++s) wallNear[s] = nearAWall(s);
   }
   listValid = true;
-  wallPointAtNear.resize(walls.size());
-  for (std::size_t k = 0; k < walls.size(); ++k) wallPointAtNear[k] = walls[k].point;
+  noteWallPoints();
   partitionBodies(parallel() ? static_cast<std::size_t>(threads()) : 1);
 }
 
@@ -240,11 +239,15 @@ bool World::Impl::wallsMovedOn() const {
 }
 
 void World::Impl::findWallNear() {
-  const std::size_t n = spheres.size(), nw = walls.size();
+  const std::size_t n = spheres.size();
   wallNear.resize(n);
   for (std::size_t s = 0; s < n; ++s) wallNear[s] = nearAWall(s);
-  wallPointAtNear.resize(nw);
-  for (std::size_t k = 0; k < nw; ++k) wallPointAtNear[k] = walls[k].point;
+  noteWallPoints();
+}
+
+void World::Impl::noteWallPoints() {
+  wallPointAtNear.resize(walls.size());
+  for (std::size_t k = 0; k < walls.size(); ++k) wallPointAtNear[k] = walls[k].point;
 }
 
 bool World::Impl::nearAWall(std::size_t s) const {

@@ -158,9 +158,6 @@ void spinUntil(Ready&& ready, WaitPolicy policy) {
 struct SpinBarrier {
   alignas(64) std::atomic<int> arrived{0};
   alignas(64) std::atomic<unsigned> generation{0};
-  void wait(int team, WaitPolicy policy) {
-    waitAfter(team, policy, [] {});
-  }
   /// The last of the team to arrive runs `last` before it lets the others go: one meeting where a
   /// wait, a serial part and a second wait would take two.
   template <class Last>
@@ -268,6 +265,7 @@ struct World::Impl {
     if (wallsMovedOn()) findWallNear();
   }
   void findWallNear();                  // neighbour_list.cpp
+  void noteWallPoints();                // wallPointAtNear: where each wall is now
   bool nearAWall(std::size_t s) const;  // sphere s's entry of wallNear
   bool wallsMovedOn() const;            // a wall is more than half the skin from wallPointAtNear, or new
   void buildList();                     // cell grid and Verlet list, history carried over
