@@ -1,10 +1,13 @@
 // Neighbour search: uniform cell grid filled by counting sort, half Verlet list with a skin,
 // contact history carried over rebuilds by the key (i, j). Every stage gives the same list for
-// any thread count: rows are built independently and sorted by j.
+// any thread count and any cut of the rows between the threads: rows are built independently and
+// sorted by j.
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include <omp.h>
 
@@ -99,8 +102,8 @@ void World::Impl::buildList() {
     return used + kept;
   };
 
-  // One search pass: each thread collects the rows of a contiguous block of spheres into its
-  // own buffer (rows sorted by j), then, once the row offsets are known, copies them into the
+  // One search pass: each thread collects the rows of a contiguous block of spheres (its share,
+  // searchBlocks) into its own buffer (rows sorted by j), then, once the row offsets are known, copies them into the
   // list and carries the history over. The transpose and the per-sphere tables after it run on
   // the same blocks of rows. The list does not depend on the thread count.
   pairs.rowStart.assign(n + 1, 0);
@@ -108,13 +111,18 @@ void World::Impl::buildList() {
   if (rowScratch.size() < static_cast<std::size_t>(nt)) rowScratch.resize(static_cast<std::size_t>(nt));
   if (columnScratch.size() < static_cast<std::size_t>(nt)) columnScratch.resize(static_cast<std::size_t>(nt));
   const std::size_t nb = bodies.size();
+  const std::vector<std::size_t> rowBlocks = searchBlocks(static_cast<std::size_t>(nt));
 #pragma omp parallel num_threads(nt)
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t lo = n * t / team, hi = n * (t + 1) / team;
+    // The runtime may give the region fewer threads than asked for: then equal blocks.
+    const bool planned = team + 1 == rowBlocks.size();
+    const std::size_t lo = planned ? rowBlocks[t] : n * t / team;
+    const std::size_t hi = planned ? rowBlocks[t + 1] : n * (t + 1) / team;
     std::vector<std::uint32_t>& buffer = rowScratch[t].value;
     std::size_t used = 0;  // the thread's rows: buffer[0, used)
+    const auto searchBegin = std::chrono::steady_clock::now();
     for (std::size_t i = lo; i < hi; ++i) {
       const std::size_t begin = used;
       used = appendPartners(i, buffer, used);
@@ -122,6 +130,8 @@ void World::Impl::buildList() {
                 buffer.begin() + static_cast<std::ptrdiff_t>(used));
       pairs.rowStart[i + 1] = static_cast<std::uint32_t>(used - begin);
     }
+    searchSeconds[t].value =
+        planned ? std::chrono::duration<double>(std::chrono::steady_clock::now() - searchBegin).count() : 0;
 #pragma omp barrier
 #pragma omp single
     {
@@ -213,9 +223,42 @@ void World::Impl::buildList() {
               spheres.xRef.begin() + static_cast<std::ptrdiff_t>(lo));
     for (std::size_t s = lo; s < hi; ++s) wallNear[s] = nearAWall(s);
   }
+  followSearchRates(static_cast<std::size_t>(nt));
   listValid = true;
   noteWallPoints();
   partitionBodies(parallel() ? static_cast<std::size_t>(threads()) : 1);
+}
+
+std::vector<std::size_t> World::Impl::searchBlocks(std::size_t team) {
+  const std::size_t n = spheres.size();
+  if (searchShare.size() != team) searchShare.assign(team, 1.0 / static_cast<double>(team));
+  if (searchSeconds.size() != team) searchSeconds.assign(team, {});
+  std::vector<std::size_t> rowBlocks(team + 1, n);
+  rowBlocks[0] = 0;
+  double cumulative = 0;
+  for (std::size_t t = 1; t < team; ++t) {
+    cumulative += searchShare[t - 1];
+    const auto cut = static_cast<std::size_t>(std::llround(cumulative * static_cast<double>(n)));
+    rowBlocks[t] = std::clamp(cut, rowBlocks[t - 1], n);
+  }
+  return rowBlocks;
+}
+
+void World::Impl::followSearchRates(std::size_t team) {
+  // Half-way to the shares that would have evened out the last build's searches: the host's noise
+  // from one build to the next is damped, a vCPU slowed for longer is followed within a few builds.
+  std::vector<double> rate(team);
+  double sum = 0;
+  for (std::size_t t = 0; t < team; ++t) {
+    if (!(searchSeconds[t].value > 0)) return;  // a thread without rows, or the region not as planned
+    sum += rate[t] = searchShare[t] / searchSeconds[t].value;
+  }
+  // A floor keeps a thread that the host stalled in one build from being left without rows.
+  const double floor = 0.25 / static_cast<double>(team);
+  double total = 0;
+  for (std::size_t t = 0; t < team; ++t)
+    total += searchShare[t] = std::max(floor, 0.5 * (searchShare[t] + rate[t] / sum));
+  for (double& share : searchShare) share /= total;
 }
 
 void World::Impl::findColumnRows() {

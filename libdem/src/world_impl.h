@@ -206,6 +206,12 @@ struct World::Impl {
     std::vector<std::uint32_t> cursor, firstRow, lastRow;
   };
   std::vector<OwnCacheLine<ColumnScratch>> columnScratch;
+  /// Per thread of the list build: its share of the spheres whose rows it builds, and the seconds
+  /// its search took at the last build. The shares follow the threads' measured rates, as the
+  /// contact blocks' do: the host may slow one vCPU for minutes, and with equal halves the other
+  /// waited for it at the build's next barrier. The list does not depend on the shares.
+  std::vector<double> searchShare;
+  std::vector<OwnCacheLine<double>> searchSeconds;
   // Public numbering (order added) against storage slots, changed by the spatial re-sort.
   std::vector<std::uint32_t> bodyId, bodySlot, sphereId, sphereSlot;  ///< slot → id, id → slot
   std::int64_t rebuildsSinceSort = 0;
@@ -302,6 +308,10 @@ struct World::Impl {
   /// body's force and torque went through memory on their way to the kick (about 2 % of the
   /// sphere lift, docs/PERFORMANCE.md).
   [[gnu::always_inline]] inline void addColumns(std::size_t body, Eigen::Vector3d& force, Eigen::Vector3d& torque);
+  /// The list build's blocks of rows for `team` threads, cut by searchShare; followSearchRates
+  /// moves the shares towards the threads' rates after a build.
+  std::vector<std::size_t> searchBlocks(std::size_t team);
+  void followSearchRates(std::size_t team);
   /// Body blocks for `parts` threads (recomputed when the bodies or the thread count changed).
   const std::vector<std::uint32_t>& bodyBlocks(std::size_t parts);
   void partitionBodies(std::size_t parts);
