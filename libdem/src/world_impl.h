@@ -208,8 +208,9 @@ struct World::Impl {
   std::vector<OwnCacheLine<ColumnScratch>> columnScratch;
   /// Per thread of the list build: its share of the spheres whose rows it builds, and the seconds
   /// its search took at the last build. The shares follow the threads' measured rates, as the
-  /// contact blocks' do: the host may slow one vCPU for minutes, and with equal halves the other
-  /// waited for it at the build's next barrier. The list does not depend on the shares.
+  /// contact blocks' do: one thread's search may take 1.2–1.35× as long as the other's for a whole
+  /// run, with the same candidates, and with equal halves the other waited for it at the build's
+  /// next barrier (docs/PERFORMANCE.md). The list does not depend on the shares.
   std::vector<double> searchShare;
   std::vector<OwnCacheLine<double>> searchSeconds;
   // Public numbering (order added) against storage slots, changed by the spatial re-sort.
