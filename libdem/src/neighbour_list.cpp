@@ -103,9 +103,9 @@ void World::Impl::buildList() {
   };
 
   // One search pass: each thread collects the rows of a contiguous block of spheres (its share,
-  // searchBlocks) into its own buffer (rows sorted by j), then, once the row offsets are known, copies them into the
-  // list and carries the history over. The transpose and the per-sphere tables after it run on
-  // the same blocks of rows. The list does not depend on the thread count.
+  // searchBlocks) into its own buffer (rows sorted by j), then, once the row offsets are known,
+  // copies them into the list and carries the history over. The transpose and the per-sphere
+  // tables after it run on the same blocks of rows. The list does not depend on the thread count.
   pairs.rowStart.assign(n + 1, 0);
   const int nt = parallel() ? threads() : 1;
   if (rowScratch.size() < static_cast<std::size_t>(nt)) rowScratch.resize(static_cast<std::size_t>(nt));
@@ -246,7 +246,7 @@ std::vector<std::size_t> World::Impl::searchBlocks(std::size_t team) {
 
 void World::Impl::followSearchRates(std::size_t team) {
   // Half-way to the shares that would have evened out the last build's searches: the host's noise
-  // from one build to the next is damped, a vCPU slowed for longer is followed within a few builds.
+  // from one build to the next is damped, a thread that stays slower is followed within a few.
   std::vector<double> rate(team);
   double sum = 0;
   for (std::size_t t = 0; t < team; ++t) {
