@@ -453,11 +453,8 @@ void World::Impl::partitionBodies(std::size_t parts) {
   const bool sameParts = blocks.size() == parts + 1 && blockShare.size() == parts;
   if (!sameParts) {
     blockShare.assign(parts, 1.0 / static_cast<double>(parts));
-  } else if (std::all_of(blockSeconds.begin(), blockSeconds.end(), [](double t) { return t > 0; })) {
-    std::vector<double> rate(parts);
-    double sum = 0;
-    for (std::size_t k = 0; k < parts; ++k) sum += rate[k] = blockShare[k] / blockSeconds[k];
-    for (std::size_t k = 0; k < parts; ++k) blockShare[k] = 0.5 * (blockShare[k] + rate[k] / sum);
+  } else {
+    followRates(blockShare, blockSeconds);
   }
   blockSeconds.assign(parts, 0);
   std::vector<double> prefix(nb + 1, 0);

@@ -130,7 +130,7 @@ void World::Impl::buildList() {
                 buffer.begin() + static_cast<std::ptrdiff_t>(used));
       pairs.rowStart[i + 1] = static_cast<std::uint32_t>(used - begin);
     }
-    searchSeconds[t].value =
+    searchSeconds[t] =
         planned ? std::chrono::duration<double>(std::chrono::steady_clock::now() - searchBegin).count() : 0;
 #pragma omp barrier
 #pragma omp single
@@ -245,19 +245,12 @@ std::vector<std::size_t> World::Impl::searchBlocks(std::size_t team) {
 }
 
 void World::Impl::followSearchRates(std::size_t team) {
-  // Half-way to the shares that would have evened out the last build's searches: the host's noise
-  // from one build to the next is damped, a thread that stays slower is followed within a few.
-  std::vector<double> rate(team);
-  double sum = 0;
-  for (std::size_t t = 0; t < team; ++t) {
-    if (!(searchSeconds[t].value > 0)) return;  // a thread without rows, or the region not as planned
-    sum += rate[t] = searchShare[t] / searchSeconds[t].value;
-  }
+  // No time for a thread without rows, or for a region not as planned: the shares stay.
+  if (!followRates(searchShare, searchSeconds)) return;
   // A floor keeps a thread that the host stalled in one build from being left without rows.
   const double floor = 0.25 / static_cast<double>(team);
   double total = 0;
-  for (std::size_t t = 0; t < team; ++t)
-    total += searchShare[t] = std::max(floor, 0.5 * (searchShare[t] + rate[t] / sum));
+  for (double& share : searchShare) total += share = std::max(floor, share);
   for (double& share : searchShare) share /= total;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -124,6 +125,20 @@ struct alignas(64) OwnCacheLine {
   T value;
 };
 
+/// Moves each thread's share of a parallel stage half-way towards the share that would have evened
+/// out the stage's measured seconds (a thread's rate is its share over its seconds): halving the
+/// step damps the host's noise from one measurement to the next, and a thread that stays slower is
+/// followed within a few. False, with the shares untouched, unless every thread has a time.
+inline bool followRates(std::vector<double>& share, const std::vector<double>& seconds) {
+  if (seconds.size() != share.size() || !std::all_of(seconds.begin(), seconds.end(), [](double t) { return t > 0; }))
+    return false;
+  std::vector<double> rate(share.size());
+  double sum = 0;
+  for (std::size_t k = 0; k < share.size(); ++k) sum += rate[k] = share[k] / seconds[k];
+  for (std::size_t k = 0; k < share.size(); ++k) share[k] = 0.5 * (share[k] + rate[k] / sum);
+  return true;
+}
+
 /// Tells the core that this is a spin-wait loop (x86 `pause`), which frees the pipeline for the
 /// other hardware thread and avoids the memory-order flush when the loop ends.
 inline void cpuRelax() {
@@ -211,8 +226,7 @@ struct World::Impl {
   /// contact blocks' do: one thread's search may take 1.2–1.35× as long as the other's for a whole
   /// run, with the same candidates, and with equal halves the other waited for it at the build's
   /// next barrier (docs/PERFORMANCE.md). The list does not depend on the shares.
-  std::vector<double> searchShare;
-  std::vector<OwnCacheLine<double>> searchSeconds;
+  std::vector<double> searchShare, searchSeconds;
   // Public numbering (order added) against storage slots, changed by the spatial re-sort.
   std::vector<std::uint32_t> bodyId, bodySlot, sphereId, sphereSlot;  ///< slot → id, id → slot
   std::int64_t rebuildsSinceSort = 0;
