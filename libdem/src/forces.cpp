@@ -430,23 +430,50 @@ const std::vector<std::uint32_t>& World::Impl::bodyBlocks(std::size_t parts) {
   return blocks;
 }
 
-void World::Impl::partitionBodies(std::size_t parts) {
-  // Contiguous blocks of bodies of about equal work. The weights are rough costs in ns on the
-  // 2-core VM of docs/PERFORMANCE.md: a body's drift and gather, a sphere's placement and wall
-  // tests, a listed pair's distance test and a touching contact's force. After the spatial
-  // re-sort a block is also a compact region of space.
+void World::Impl::estimateBodyWork(std::size_t begin, std::size_t end, bool rows) {
+  // Rough costs in ns on the 2-core VM of docs/PERFORMANCE.md: a body's drift and gather, a
+  // sphere's placement and wall tests, a listed pair's distance test and a touching contact's force.
   constexpr double perBody = 100, perSphere = 15, perPair = 4, perContact = 80;
-  const std::size_t nb = bodies.size();
-  const bool rows = listValid && pairs.rowStart.size() == spheres.size() + 1;
-  auto weight = [&](std::size_t b) {
+  for (std::size_t b = begin; b < end; ++b) {
     const std::uint32_t s0 = bodies.firstSphere[b], s1 = s0 + bodies.sphereCount[b];
     double w = perBody + perSphere * (s1 - s0);
-    if (!rows) return w;
-    for (std::uint32_t p = pairs.rowStart[s0]; p < pairs.rowStart[s1]; ++p)
-      w += perPair + perContact * pairs.touching[p];
-    for (std::size_t k = s0 * wallStride; k < s1 * wallStride; ++k) w += perContact * wallTouching[k];
-    return w;
-  };
+    std::uint32_t lastPartner = 0;
+    if (rows) {
+      for (std::uint32_t p = pairs.rowStart[s0]; p < pairs.rowStart[s1]; ++p)
+        w += perPair + perContact * pairs.touching[p];
+      for (std::size_t k = s0 * wallStride; k < s1 * wallStride; ++k) w += perContact * wallTouching[k];
+      // Rows are sorted by j: a row's last partner is its highest.
+      for (std::uint32_t s = s0; s < s1; ++s)
+        if (pairs.rowStart[s + 1] > pairs.rowStart[s])
+          lastPartner = std::max(lastPartner, pairs.j[pairs.rowStart[s + 1] - 1] + 1);
+    }
+    bodyWork[b] = w;
+    bodyLastPartner[b] = lastPartner;
+  }
+}
+
+void World::Impl::partitionBodies(std::size_t parts, bool workEstimated) {
+  // Contiguous blocks of bodies of about equal work (estimateBodyWork). After the spatial re-sort
+  // a block is also a compact region of space.
+  const std::size_t nb = bodies.size();
+  const bool rows = listValid && pairs.rowStart.size() == spheres.size() + 1;
+  pairs.viaSlots.resize(nb);
+  feeders.resize(parts);
+  for (std::vector<std::uint32_t>& f : feeders) f.clear();
+  feeder.assign(nb, 0);
+  if (parts == 1) {
+    blocks.assign({0, static_cast<std::uint32_t>(nb)});
+    blockShare.assign(1, 1.0);
+    blockSeconds.assign(1, 0);
+    // A clump's column terms come in pair order, interleaved over its spheres, not in column order.
+    for (std::size_t b = 0; b < nb; ++b) pairs.viaSlots[b] = bodies.sphereCount[b] > 1;
+    return;
+  }
+  if (!workEstimated) {
+    bodyWork.resize(nb);
+    bodyLastPartner.resize(nb);
+    estimateBodyWork(0, nb, rows);
+  }
   // Shares: equal at first; then each block's measured rate (estimated work per second) since the
   // last partition sets its next share, half-way from the old one, to damp the host's noise. The
   // partition never changes the results, only who computes what.
@@ -458,7 +485,7 @@ void World::Impl::partitionBodies(std::size_t parts) {
   }
   blockSeconds.assign(parts, 0);
   std::vector<double> prefix(nb + 1, 0);
-  for (std::size_t b = 0; b < nb; ++b) prefix[b + 1] = prefix[b] + weight(b);
+  for (std::size_t b = 0; b < nb; ++b) prefix[b + 1] = prefix[b] + bodyWork[b];
   blocks.assign(parts + 1, static_cast<std::uint32_t>(nb));
   blocks[0] = 0;
   double cumulative = 0;
@@ -469,19 +496,13 @@ void World::Impl::partitionBodies(std::size_t parts) {
     blocks[k] = std::max(blocks[k], blocks[k - 1]);
   }
   // A clump's column terms come in pair order, interleaved over its spheres, not in column order.
-  pairs.viaSlots.resize(nb);
   for (std::size_t b = 0; b < nb; ++b) pairs.viaSlots[b] = bodies.sphereCount[b] > 1;
-  // Feeders: a body with a row pair whose j lies beyond its block (rows are sorted by j, so the
-  // last pair of a row tells).
-  feeders.assign(parts, {});
-  feeder.assign(nb, 0);
+  // Feeders: a body with a row pair whose j lies beyond its block.
   if (!rows) return;
   for (std::size_t k = 0; k + 1 < parts; ++k) {
     const std::size_t end = sphereBegin(blocks[k + 1]);
     for (std::uint32_t b = blocks[k]; b < blocks[k + 1]; ++b) {
-      const std::uint32_t s0 = bodies.firstSphere[b], s1 = s0 + bodies.sphereCount[b];
-      for (std::uint32_t s = s0; s < s1 && !feeder[b]; ++s)
-        feeder[b] = pairs.rowStart[s + 1] > pairs.rowStart[s] && pairs.j[pairs.rowStart[s + 1] - 1] >= end;
+      feeder[b] = bodyLastPartner[b] > end;
       if (feeder[b]) feeders[k].push_back(b);
     }
   }

@@ -148,6 +148,8 @@ void World::Impl::buildList() {
       pairs.firstColumnRow.resize(nb);
       pairs.lastColumnRow.resize(nb);
       wallNear.resize(n);
+      bodyWork.resize(nb);
+      bodyLastPartner.resize(nb);
     }
     const std::uint32_t pairBegin = pairs.rowStart[lo], pairEnd = pairs.rowStart[hi];
     if (hi > lo)
@@ -222,11 +224,14 @@ void World::Impl::buildList() {
     std::copy(spheres.x.begin() + static_cast<std::ptrdiff_t>(lo), spheres.x.begin() + static_cast<std::ptrdiff_t>(hi),
               spheres.xRef.begin() + static_cast<std::ptrdiff_t>(lo));
     for (std::size_t s = lo; s < hi; ++s) wallNear[s] = nearAWall(s);
+    // The partition's estimate of each body's work, here on all threads: the rows' touching flags
+    // are all set since the transpose's single.
+    if (nt > 1) estimateBodyWork(nb * t / team, nb * (t + 1) / team, true);
   }
   followSearchRates(static_cast<std::size_t>(nt));
   listValid = true;
   noteWallPoints();
-  partitionBodies(parallel() ? static_cast<std::size_t>(threads()) : 1);
+  partitionBodies(static_cast<std::size_t>(nt), nt > 1);
 }
 
 std::vector<std::size_t> World::Impl::searchBlocks(std::size_t team) {

@@ -3,8 +3,8 @@
 // over memory; every few list rebuilds the bodies (and their spheres) are put back in the order
 // of their cells (cell_order.h), so that neighbours in space are neighbours in memory. The public
 // API keeps numbering bodies and spheres in the order they were added (bodyId / bodySlot,
-// sphereId / sphereSlot). The sort is serial and deterministic, so results still do not depend
-// on the number of threads.
+// sphereId / sphereSlot). The order does not depend on the number of threads, so neither do the
+// results; its moves of the state run side by side on the list build's threads.
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -72,78 +72,93 @@ bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell, const st
   std::vector<std::uint32_t> sphereTo(ns);
   for (std::size_t k = 0; k < ns; ++k) sphereTo[sphereFrom[k]] = static_cast<std::uint32_t>(k);
 
-  std::vector<Eigen::Vector3d> v3;
-  for (auto* a : {&bodies.x, &bodies.v, &bodies.L, &bodies.w, &bodies.f, &bodies.t}) permute(*a, bodyFrom, v3);
-  permute(bodies.q, bodyFrom);
-  permute(bodies.spin, bodyFrom);
-  permute(bodies.rot, bodyFrom);
-  std::vector<std::uint32_t> u;
-  for (auto* a : {&bodies.type, &bodies.sphereCount, &bodyId}) permute(*a, bodyFrom, u);
-  for (std::uint32_t b = 0, first = 0; b < nb; ++b) {
-    bodies.firstSphere[b] = first;
-    first += bodies.sphereCount[b];
-  }
-  for (std::size_t k = 0; k < nb; ++k) bodySlot[bodyId[k]] = static_cast<std::uint32_t>(k);
-
-  for (auto* a : {&spheres.x, &spheres.offset, &spheres.xRef}) permute(*a, sphereFrom, v3);
-  std::vector<double> d;
-  for (auto* a : {&spheres.r, &spheres.invR}) permute(*a, sphereFrom, d);
-  for (auto* a : {&spheres.body, &sphereId}) permute(*a, sphereFrom, u);
-  for (std::uint32_t& b : spheres.body) b = bodyTo[b];
-  permute(spheres.material, sphereFrom);
-  for (std::size_t k = 0; k < ns; ++k) sphereSlot[sphereId[k]] = static_cast<std::uint32_t>(k);
-
-  // Wall history rows move with their spheres.
-  if (wallStride > 0) {
-    std::vector<contact::History> h(wallHistory.size());
-    std::vector<Eigen::Vector3d> rolling(wallRollingSpring.size());
-    std::vector<std::uint8_t> t(wallTouching.size());
-    for (std::size_t k = 0; k < ns; ++k)
-      for (std::size_t w = 0; w < wallStride; ++w) {
-        h[k * wallStride + w] = wallHistory[sphereFrom[k] * wallStride + w];
-        if (!rolling.empty()) rolling[k * wallStride + w] = wallRollingSpring[sphereFrom[k] * wallStride + w];
-        t[k * wallStride + w] = wallTouching[sphereFrom[k] * wallStride + w];
-      }
-    wallHistory.swap(h);
-    wallRollingSpring.swap(rolling);
-    wallTouching.swap(t);
-  }
-
-  // The previous list (in oldPairs) is renumbered so that its history carries over: only
-  // touching pairs have any. A pair whose ends swap order (i' > j') sees its relative
-  // displacement and rolling spring from the other side: both change sign.
-  if (!oldPairs.rowStart.empty()) {
-    const bool withRolling = rollingSprings();
-    std::vector<std::tuple<std::uint32_t, std::uint32_t, contact::History, Eigen::Vector3d>> kept;
-    const std::size_t rows = oldPairs.rowStart.size() - 1;
-    for (std::size_t i = 0; i < rows; ++i)
-      for (std::uint32_t p = oldPairs.rowStart[i]; p < oldPairs.rowStart[i + 1]; ++p) {
-        if (!oldPairs.touching[p]) continue;
-        std::uint32_t a = sphereTo[i], b = sphereTo[oldPairs.j[p]];
-        contact::History h = oldPairs.history[p];
-        Eigen::Vector3d rolling = withRolling ? oldPairs.rollingSpring[p] : Eigen::Vector3d::Zero();
-        if (a > b) {
-          std::swap(a, b);
-          h.spring = -h.spring;
-          rolling = -rolling;
-        }
-        kept.emplace_back(a, b, h, rolling);
-      }
-    std::sort(kept.begin(), kept.end(), [](const auto& x, const auto& y) {
-      return std::tie(std::get<0>(x), std::get<1>(x)) < std::tie(std::get<0>(y), std::get<1>(y));
-    });
-    oldPairs.rowStart.assign(ns + 1, 0);
-    oldPairs.j.resize(kept.size());
-    oldPairs.history.resize(kept.size());
-    oldPairs.rollingSpring.resize(withRolling ? kept.size() : 0);
-    oldPairs.touching.assign(kept.size(), 1);
-    for (std::size_t k = 0; k < kept.size(); ++k) {
-      ++oldPairs.rowStart[std::get<0>(kept[k]) + 1];
-      oldPairs.j[k] = std::get<1>(kept[k]);
-      oldPairs.history[k] = std::get<2>(kept[k]);
-      if (withRolling) oldPairs.rollingSpring[k] = std::get<3>(kept[k]);
+  // Three independent moves, on the list build's threads: the bodies and spheres, the wall
+  // history, and the old list.
+  auto moveBodiesAndSpheres = [&] {
+    std::vector<Eigen::Vector3d> v3;
+    for (auto* a : {&bodies.x, &bodies.v, &bodies.L, &bodies.w, &bodies.f, &bodies.t}) permute(*a, bodyFrom, v3);
+    permute(bodies.q, bodyFrom);
+    permute(bodies.spin, bodyFrom);
+    permute(bodies.rot, bodyFrom);
+    std::vector<std::uint32_t> u;
+    for (auto* a : {&bodies.type, &bodies.sphereCount, &bodyId}) permute(*a, bodyFrom, u);
+    for (std::uint32_t b = 0, first = 0; b < nb; ++b) {
+      bodies.firstSphere[b] = first;
+      first += bodies.sphereCount[b];
     }
-    for (std::size_t i = 0; i < ns; ++i) oldPairs.rowStart[i + 1] += oldPairs.rowStart[i];
+    for (std::size_t k = 0; k < nb; ++k) bodySlot[bodyId[k]] = static_cast<std::uint32_t>(k);
+
+    for (auto* a : {&spheres.x, &spheres.offset, &spheres.xRef}) permute(*a, sphereFrom, v3);
+    std::vector<double> d;
+    for (auto* a : {&spheres.r, &spheres.invR}) permute(*a, sphereFrom, d);
+    for (auto* a : {&spheres.body, &sphereId}) permute(*a, sphereFrom, u);
+    for (std::uint32_t& b : spheres.body) b = bodyTo[b];
+    permute(spheres.material, sphereFrom);
+    for (std::size_t k = 0; k < ns; ++k) sphereSlot[sphereId[k]] = static_cast<std::uint32_t>(k);
+  };
+  auto moveWallRows = [&] {
+    // Wall history rows move with their spheres.
+    if (wallStride > 0) {
+      std::vector<contact::History> h(wallHistory.size());
+      std::vector<Eigen::Vector3d> rolling(wallRollingSpring.size());
+      std::vector<std::uint8_t> t(wallTouching.size());
+      for (std::size_t k = 0; k < ns; ++k)
+        for (std::size_t w = 0; w < wallStride; ++w) {
+          h[k * wallStride + w] = wallHistory[sphereFrom[k] * wallStride + w];
+          if (!rolling.empty()) rolling[k * wallStride + w] = wallRollingSpring[sphereFrom[k] * wallStride + w];
+          t[k * wallStride + w] = wallTouching[sphereFrom[k] * wallStride + w];
+        }
+      wallHistory.swap(h);
+      wallRollingSpring.swap(rolling);
+      wallTouching.swap(t);
+    }
+  };
+  auto renumberOldList = [&] {
+    // The previous list (in oldPairs) is renumbered so that its history carries over: only
+    // touching pairs have any. A pair whose ends swap order (i' > j') sees its relative
+    // displacement and rolling spring from the other side: both change sign.
+    if (!oldPairs.rowStart.empty()) {
+      const bool withRolling = rollingSprings();
+      std::vector<std::tuple<std::uint32_t, std::uint32_t, contact::History, Eigen::Vector3d>> kept;
+      const std::size_t rows = oldPairs.rowStart.size() - 1;
+      for (std::size_t i = 0; i < rows; ++i)
+        for (std::uint32_t p = oldPairs.rowStart[i]; p < oldPairs.rowStart[i + 1]; ++p) {
+          if (!oldPairs.touching[p]) continue;
+          std::uint32_t a = sphereTo[i], b = sphereTo[oldPairs.j[p]];
+          contact::History h = oldPairs.history[p];
+          Eigen::Vector3d rolling = withRolling ? oldPairs.rollingSpring[p] : Eigen::Vector3d::Zero();
+          if (a > b) {
+            std::swap(a, b);
+            h.spring = -h.spring;
+            rolling = -rolling;
+          }
+          kept.emplace_back(a, b, h, rolling);
+        }
+      std::sort(kept.begin(), kept.end(), [](const auto& x, const auto& y) {
+        return std::tie(std::get<0>(x), std::get<1>(x)) < std::tie(std::get<0>(y), std::get<1>(y));
+      });
+      oldPairs.rowStart.assign(ns + 1, 0);
+      oldPairs.j.resize(kept.size());
+      oldPairs.history.resize(kept.size());
+      oldPairs.rollingSpring.resize(withRolling ? kept.size() : 0);
+      oldPairs.touching.assign(kept.size(), 1);
+      for (std::size_t k = 0; k < kept.size(); ++k) {
+        ++oldPairs.rowStart[std::get<0>(kept[k]) + 1];
+        oldPairs.j[k] = std::get<1>(kept[k]);
+        oldPairs.history[k] = std::get<2>(kept[k]);
+        if (withRolling) oldPairs.rollingSpring[k] = std::get<3>(kept[k]);
+      }
+      for (std::size_t i = 0; i < ns; ++i) oldPairs.rowStart[i + 1] += oldPairs.rowStart[i];
+    }
+  };
+#pragma omp parallel sections num_threads(parallel() ? threads() : 1)
+  {
+#pragma omp section
+    moveBodiesAndSpheres();
+#pragma omp section
+    moveWallRows();
+#pragma omp section
+    renumberOldList();
   }
   return true;
 }

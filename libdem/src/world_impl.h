@@ -241,6 +241,10 @@ struct World::Impl {
   /// whether it is one.
   std::vector<std::vector<std::uint32_t>> feeders;
   std::vector<std::uint8_t> feeder;
+  /// Per body, for the partition: its estimated work in one step [ns], and 1 + the highest
+  /// partner j of its spheres' rows (0: no rows), which tells whether it feeds a higher block.
+  std::vector<double> bodyWork;
+  std::vector<std::uint32_t> bodyLastPartner;
   double dt = 0, invDt = 0, time = 0;
   std::int64_t steps = 0;
   bool forcesValid = false;  ///< forces of the current state computed (false only before the first step)
@@ -329,7 +333,13 @@ struct World::Impl {
   void followSearchRates(std::size_t team);
   /// Body blocks for `parts` threads (recomputed when the bodies or the thread count changed).
   const std::vector<std::uint32_t>& bodyBlocks(std::size_t parts);
-  void partitionBodies(std::size_t parts);
+  /// Body blocks of about equal estimated work, their feeders, and which bodies take their column
+  /// terms from the slots. `workEstimated`: bodyWork and bodyLastPartner are already found for
+  /// the current list (the list build finds them on its threads).
+  void partitionBodies(std::size_t parts, bool workEstimated = false);
+  /// bodyWork and bodyLastPartner of the bodies [begin, end); without `rows` (no valid list) only
+  /// the bodies' and spheres' own work counts.
+  void estimateBodyWork(std::size_t begin, std::size_t end, bool rows);
   /// First sphere of body b; the sphere count for b = bodies.size().
   std::size_t sphereBegin(std::size_t b) const { return b < bodies.size() ? bodies.firstSphere[b] : spheres.size(); }
   void guard(std::int64_t unstableBody) const;  // instability check; throws with the reason
