@@ -184,8 +184,7 @@ std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, json& fill) 
   // A count fill draws every seed first (all clump types exist before the first step); a fill to a
   // height draws them as it goes, from the same generator.
   std::vector<SeedDraw> seeds;
-  if (!toHeight)
-    for (int i = 0; i < c_.fillCount; ++i) seeds.push_back(factory.draw(w, seedMat, rng.get()));
+  if (!toHeight) seeds = factory.drawMany(w, seedMat, rng.get(), static_cast<std::size_t>(c_.fillCount));
   double columnTop = 0;
   if (c_.fillMethod == "place" && !toHeight) {
     double maxR = 0;

@@ -68,6 +68,23 @@ SeedDraw SeedFactory::draw(dem::World& world, dem::MaterialId material, gsl_rng*
   return {type, std::move(shape), randomOrientation(rng)};
 }
 
+std::vector<SeedDraw> SeedFactory::drawMany(dem::World& world, dem::MaterialId material, gsl_rng* rng,
+                                            std::size_t count) const {
+  // The generator's draws in draw's order: each seed's volume, then its orientation.
+  std::vector<SeedDraw> seeds(count);
+  std::vector<dem::ClumpShape> shapes(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    shapes[i] = scaledShape(base_, std::cbrt(drawVolume(rng, config_) / baseVolume_));
+    seeds[i].orientation = randomOrientation(rng);
+  }
+  const std::vector<dem::ClumpTypeId> types = world.addClumpTypes(shapes, material);
+  for (std::size_t i = 0; i < count; ++i) {
+    seeds[i].type = types[i];
+    seeds[i].shape = std::move(shapes[i]);
+  }
+  return seeds;
+}
+
 SeedPlacer::SeedPlacer(const HeapConfig& config, double maxRadius)
     : radius_(0.5e-3 * config.cylinderDiameterMm), cell_(2 * maxRadius) {}
 

@@ -32,6 +32,10 @@ class SeedFactory {
   SeedFactory(const dem::ClumpShape& base, const HeapConfig& config);
   /// Draws a seed and adds its clump type to `world`.
   SeedDraw draw(dem::World& world, dem::MaterialId material, gsl_rng* rng) const;
+  /// Draws `count` seeds, as `count` calls of draw would (the same shapes, orientations and
+  /// types), with their clump types added together (dem::World::addClumpTypes: on the world's
+  /// threads).
+  std::vector<SeedDraw> drawMany(dem::World& world, dem::MaterialId material, gsl_rng* rng, std::size_t count) const;
   /// The extreme sphere radii any draw can have [m] (at the truncation).
   double smallestRadius() const { return minRadius_ * scale(-config_.volumeTruncateSd); }
   double largestRadius() const { return maxRadius_ * scale(config_.volumeTruncateSd); }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <stdexcept>
 #include <string>
 
@@ -51,31 +52,39 @@ void World::setPairProperties(MaterialId a, MaterialId b, const PairDef& pair) {
   impl_->materials.setPair(a, b, pair);
 }
 
-ClumpTypeId World::addClumpType(const ClumpShape& shape, MaterialId material) {
-  Impl& w = *impl_;
-  if (material >= w.materials.size())
+namespace {
+
+// A single sphere's exact values; a clump's are integrated (computeMassProperties).
+MassProperties massPropertiesOf(const ClumpShape& shape, double density) {
+  if (shape.radii.size() != 1 || shape.centres.size() != 1) return computeMassProperties(shape, density);
+  const double r = shape.radii[0];
+  if (!(r > 0)) throw std::invalid_argument("addClumpType: sphere radius must be > 0, got " + std::to_string(r));
+  MassProperties m;
+  m.volume = 4.0 / 3.0 * M_PI * r * r * r;
+  m.mass = density * m.volume;
+  m.centreOfMass = shape.centres[0];
+  m.principalMoments.setConstant(0.4 * m.mass * r * r);
+  m.inertia = m.principalMoments.asDiagonal();
+  return m;
+}
+
+}  // namespace
+
+void World::Impl::requireTypesAddable(MaterialId material) const {
+  if (material >= materials.size())
     throw std::invalid_argument("addClumpType: unknown material id " + std::to_string(material));
-  if (w.dt > 0 && w.def.timeStep == 0)
+  if (dt > 0 && def.timeStep == 0)
     throw std::logic_error(
         "addClumpType: the Rayleigh time step was fixed by the first step; add clump types before stepping or set "
         "WorldDef::timeStep");
+}
+
+ClumpTypeId World::Impl::storeClumpType(const ClumpShape& shape, MaterialId material, const MassProperties& mass) {
   ClumpType t;
   t.shape = shape;
   t.material = material;
-  const double density = w.materials.material(material).density;
+  t.mass = mass;
   const bool isotropic = shape.radii.size() == 1 && shape.centres.size() == 1;
-  if (isotropic) {
-    // A single sphere: exact values.
-    const double r = shape.radii[0];
-    if (!(r > 0)) throw std::invalid_argument("addClumpType: sphere radius must be > 0, got " + std::to_string(r));
-    t.mass.volume = 4.0 / 3.0 * M_PI * r * r * r;
-    t.mass.mass = density * t.mass.volume;
-    t.mass.centreOfMass = shape.centres[0];
-    t.mass.principalMoments.setConstant(0.4 * t.mass.mass * r * r);
-    t.mass.inertia = t.mass.principalMoments.asDiagonal();
-  } else {
-    t.mass = computeMassProperties(shape, density);
-  }
   t.principal = Eigen::Quaterniond(t.mass.principalAxes).normalized();
   const Eigen::Matrix3d toPrincipal = t.mass.principalAxes.transpose();
   for (const Eigen::Vector3d& c : shape.centres) t.offsets.push_back(toPrincipal * (c - t.mass.centreOfMass));
@@ -85,9 +94,46 @@ ClumpTypeId World::addClumpType(const ClumpShape& shape, MaterialId material) {
   k.invInertia = t.mass.principalMoments.cwiseInverse();
   k.minInertia = t.mass.principalMoments.minCoeff();
   k.isotropic = isotropic;
-  w.typeConstants.push_back(k);
-  w.types.push_back(std::move(t));
-  return static_cast<ClumpTypeId>(w.types.size() - 1);
+  typeConstants.push_back(k);
+  types.push_back(std::move(t));
+  return static_cast<ClumpTypeId>(types.size() - 1);
+}
+
+ClumpTypeId World::addClumpType(const ClumpShape& shape, MaterialId material) {
+  Impl& w = *impl_;
+  w.requireTypesAddable(material);
+  return w.storeClumpType(shape, material, massPropertiesOf(shape, w.materials.material(material).density));
+}
+
+std::vector<ClumpTypeId> World::addClumpTypes(const std::vector<ClumpShape>& shapes, MaterialId material) {
+  Impl& w = *impl_;
+  w.requireTypesAddable(material);
+  const double density = w.materials.material(material).density;
+  const auto count = static_cast<std::ptrdiff_t>(shapes.size());
+  std::vector<MassProperties> mass(shapes.size());
+  // An exception must not leave the parallel region: each template keeps its own, and the first
+  // is rethrown after it.
+  std::vector<std::exception_ptr> failed(shapes.size());
+#pragma omp parallel for schedule(dynamic) num_threads(w.threads()) if (count > 1)
+  for (std::ptrdiff_t i = 0; i < count; ++i) {
+    try {
+      mass[static_cast<std::size_t>(i)] = massPropertiesOf(shapes[static_cast<std::size_t>(i)], density);
+    } catch (...) {
+      failed[static_cast<std::size_t>(i)] = std::current_exception();
+    }
+  }
+  for (std::size_t i = 0; i < failed.size(); ++i) {
+    if (!failed[i]) continue;
+    try {
+      std::rethrow_exception(failed[i]);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("addClumpTypes: template " + std::to_string(i) + ": " + e.what());
+    }
+  }
+  std::vector<ClumpTypeId> ids;
+  ids.reserve(shapes.size());
+  for (std::size_t i = 0; i < shapes.size(); ++i) ids.push_back(w.storeClumpType(shapes[i], material, mass[i]));
+  return ids;
 }
 
 std::size_t World::addClump(ClumpTypeId type, const ClumpInit& init) {

@@ -330,3 +330,75 @@ TEST_CASE("dem world: a plane and a cylinder that travel many skins still push a
   CHECK(byCylinder.x() > 0.5);
   CHECK(std::abs(byCylinder.y()) < 1e-9);  // pushed along the cylinder's motion only
 }
+
+namespace {
+
+// Templates of every kind addClumpType takes: clumps of 6 and 10 spheres, a dumbbell, a sphere.
+std::vector<dem::ClumpShape> mixedTemplates() {
+  std::vector<dem::ClumpShape> shapes{dem::seedLikeClump(6, 2e-3), dem::seedLikeClump(10, 1.5e-3)};
+  shapes.push_back({{Eigen::Vector3d(-1e-3, 0, 0), Eigen::Vector3d(1.5e-3, 0.2e-3, 0)}, {1.2e-3, 0.9e-3}});
+  shapes.push_back({{Eigen::Vector3d(0.1e-3, 0, 0)}, {2e-3}});
+  return shapes;
+}
+
+void checkSameBits(const dem::MassProperties& a, const dem::MassProperties& b) {
+  CHECK(a.volume == b.volume);
+  CHECK(a.mass == b.mass);
+  CHECK(a.centreOfMass == b.centreOfMass);
+  CHECK(a.inertia == b.inertia);
+  CHECK(a.principalMoments == b.principalMoments);
+  CHECK(a.principalAxes == b.principalAxes);
+}
+
+}  // namespace
+
+TEST_CASE("dem world: clump types added together match those added one by one, to the bit, on 1-3 threads") {
+  const std::vector<dem::ClumpShape> shapes = mixedTemplates();
+  dem::World one;
+  const auto m1 = one.addMaterial({8.4e6, 0.35, 461.5});
+  for (const dem::ClumpShape& s : shapes) one.addClumpType(s, m1);
+  dem::Pose pose;
+  pose.position = {0.01, 0.02, 0.03};
+  pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  for (int threads = 1; threads <= 3; ++threads) {
+    CAPTURE(threads);
+    dem::WorldDef def;
+    def.threads = threads;
+    dem::World together(def);
+    const auto m = together.addMaterial({8.4e6, 0.35, 461.5});
+    const std::vector<dem::ClumpTypeId> ids = together.addClumpTypes(shapes, m);
+    REQUIRE(ids.size() == shapes.size());
+    REQUIRE(together.clumpTypeCount() == shapes.size());
+    for (std::size_t k = 0; k < shapes.size(); ++k) {
+      CAPTURE(k);
+      CHECK(ids[k] == k);
+      checkSameBits(together.clumpTypeMassProperties(ids[k]),
+                    one.clumpTypeMassProperties(static_cast<dem::ClumpTypeId>(k)));
+    }
+    // What the stored type derives from them (principal frame, sphere offsets) places a body the same.
+    dem::World a, b;
+    const auto ma = a.addMaterial({}), mb = b.addMaterial({});
+    const auto ta = a.addClumpTypes({shapes[1]}, ma).front();
+    const auto tb = b.addClumpType(shapes[1], mb);
+    a.addClump(ta, pose);
+    b.addClump(tb, pose);
+    for (std::size_t s = 0; s < a.sphereCount(); ++s) CHECK(a.spherePosition(s) == b.spherePosition(s));
+    CHECK(a.bodyCentreOfMass(0) == b.bodyCentreOfMass(0));
+  }
+}
+
+TEST_CASE("dem world: clump types added together add none when one template is bad, and the error names it") {
+  std::vector<dem::ClumpShape> shapes = mixedTemplates();
+  shapes[2].radii[1] = -1e-3;
+  dem::WorldDef def;
+  def.threads = 2;
+  dem::World w(def);
+  const auto m = w.addMaterial({});
+  CHECK_THROWS_WITH_AS(w.addClumpTypes(shapes, m), doctest::Contains("addClumpTypes: template 2: "),
+                       std::invalid_argument);
+  CHECK(w.clumpTypeCount() == 0);
+  CHECK_THROWS_WITH_AS(w.addClumpTypes(mixedTemplates(), m + 1), doctest::Contains("unknown material id"),
+                       std::invalid_argument);
+  CHECK(w.clumpTypeCount() == 0);
+  CHECK(w.addClumpTypes({}, m).empty());
+}

@@ -45,6 +45,11 @@ class World {
   /// Stores a clump template once; its mass properties come from the union of its spheres.
   /// With the Rayleigh time step (WorldDef::timeStep 0) all types must be added before stepping.
   ClumpTypeId addClumpType(const ClumpShape& shape, MaterialId material);
+  /// Stores several templates, as addClumpType would one after the other: the ids in order, and
+  /// mass properties the same to the bit. The properties are integrated on the world's threads,
+  /// one template per thread at a time. If a template is invalid, no type is added and the error
+  /// names the first one.
+  std::vector<ClumpTypeId> addClumpTypes(const std::vector<ClumpShape>& shapes, MaterialId material);
   /// Adds one instance (also during a run, e.g. a particle factory); returns its body index.
   std::size_t addClump(ClumpTypeId type, const ClumpInit& init);
   std::size_t addClump(ClumpTypeId type, const Pose& pose) { return addClump(type, ClumpInit{pose}); }
