@@ -61,27 +61,30 @@ double SeedFactory::largestBoundingRadius() const {
   return boundingRadius(base_) * scale(config_.volumeTruncateSd);
 }
 
+SeedDraw SeedFactory::drawUntyped(gsl_rng* rng) const {
+  // The generator's draws in this order: the seed's volume, then its orientation.
+  SeedDraw seed;
+  seed.shape = scaledShape(base_, std::cbrt(drawVolume(rng, config_) / baseVolume_));
+  seed.orientation = randomOrientation(rng);
+  return seed;
+}
+
 SeedDraw SeedFactory::draw(dem::World& world, dem::MaterialId material, gsl_rng* rng) const {
-  const double k = std::cbrt(drawVolume(rng, config_) / baseVolume_);
-  auto shape = scaledShape(base_, k);
-  const auto type = world.addClumpType(shape, material);
-  return {type, std::move(shape), randomOrientation(rng)};
+  SeedDraw seed = drawUntyped(rng);
+  seed.type = world.addClumpType(seed.shape, material);
+  return seed;
 }
 
 std::vector<SeedDraw> SeedFactory::drawMany(dem::World& world, dem::MaterialId material, gsl_rng* rng,
                                             std::size_t count) const {
-  // The generator's draws in draw's order: each seed's volume, then its orientation.
-  std::vector<SeedDraw> seeds(count);
-  std::vector<dem::ClumpShape> shapes(count);
+  std::vector<SeedDraw> seeds;
+  std::vector<dem::ClumpShape> shapes;
   for (std::size_t i = 0; i < count; ++i) {
-    shapes[i] = scaledShape(base_, std::cbrt(drawVolume(rng, config_) / baseVolume_));
-    seeds[i].orientation = randomOrientation(rng);
+    seeds.push_back(drawUntyped(rng));
+    shapes.push_back(seeds.back().shape);
   }
   const std::vector<dem::ClumpTypeId> types = world.addClumpTypes(shapes, material);
-  for (std::size_t i = 0; i < count; ++i) {
-    seeds[i].type = types[i];
-    seeds[i].shape = std::move(shapes[i]);
-  }
+  for (std::size_t i = 0; i < count; ++i) seeds[i].type = types[i];
   return seeds;
 }
 

@@ -42,7 +42,8 @@ class SeedFactory {
   double largestBoundingRadius() const;  ///< [m]
 
  private:
-  double scale(double z) const;  // length factor of a seed z SDs from the mean volume
+  double scale(double z) const;              // length factor of a seed z SDs from the mean volume
+  SeedDraw drawUntyped(gsl_rng* rng) const;  // shape and orientation; no clump type yet
 
   const dem::ClumpShape& base_;
   const HeapConfig& config_;

@@ -457,7 +457,9 @@ void World::Impl::partitionBodies(std::size_t parts, bool workEstimated) {
   // a block is also a compact region of space.
   const std::size_t nb = bodies.size();
   const bool rows = listValid && pairs.rowStart.size() == spheres.size() + 1;
+  // A clump's column terms come in pair order, interleaved over its spheres, not in column order.
   pairs.viaSlots.resize(nb);
+  for (std::size_t b = 0; b < nb; ++b) pairs.viaSlots[b] = bodies.sphereCount[b] > 1;
   feeders.resize(parts);
   for (std::vector<std::uint32_t>& f : feeders) f.clear();
   feeder.assign(nb, 0);
@@ -465,8 +467,6 @@ void World::Impl::partitionBodies(std::size_t parts, bool workEstimated) {
     blocks.assign({0, static_cast<std::uint32_t>(nb)});
     blockShare.assign(1, 1.0);
     blockSeconds.assign(1, 0);
-    // A clump's column terms come in pair order, interleaved over its spheres, not in column order.
-    for (std::size_t b = 0; b < nb; ++b) pairs.viaSlots[b] = bodies.sphereCount[b] > 1;
     return;
   }
   if (!workEstimated) {
@@ -495,8 +495,6 @@ void World::Impl::partitionBodies(std::size_t parts, bool workEstimated) {
     blocks[k] = static_cast<std::uint32_t>(std::lower_bound(prefix.begin(), prefix.end(), target) - prefix.begin());
     blocks[k] = std::max(blocks[k], blocks[k - 1]);
   }
-  // A clump's column terms come in pair order, interleaved over its spheres, not in column order.
-  for (std::size_t b = 0; b < nb; ++b) pairs.viaSlots[b] = bodies.sphereCount[b] > 1;
   // Feeders: a body with a row pair whose j lies beyond its block.
   if (!rows) return;
   for (std::size_t k = 0; k + 1 < parts; ++k) {
