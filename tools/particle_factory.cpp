@@ -32,13 +32,6 @@ double drawVolume(gsl_rng* rng, const HeapConfig& c) {
   }
 }
 
-dem::ClumpShape scaledShape(const dem::ClumpShape& s, double k) {
-  dem::ClumpShape out = s;
-  for (auto& p : out.centres) p *= k;
-  for (auto& r : out.radii) r *= k;
-  return out;
-}
-
 }  // namespace
 
 double boundingRadius(const dem::ClumpShape& s) {
@@ -64,26 +57,27 @@ double SeedFactory::largestBoundingRadius() const {
 SeedDraw SeedFactory::drawUntyped(gsl_rng* rng) const {
   // The generator's draws in this order: the seed's volume, then its orientation.
   SeedDraw seed;
-  seed.shape = scaledShape(base_, std::cbrt(drawVolume(rng, config_) / baseVolume_));
+  seed.lengthFactor = std::cbrt(drawVolume(rng, config_) / baseVolume_);
+  seed.shape = dem::scaledClumpShape(base_, seed.lengthFactor);
   seed.orientation = randomOrientation(rng);
   return seed;
 }
 
 SeedDraw SeedFactory::draw(dem::World& world, dem::MaterialId material, gsl_rng* rng) const {
   SeedDraw seed = drawUntyped(rng);
-  seed.type = world.addClumpType(seed.shape, material);
+  seed.type = world.addScaledClumpTypes(base_, {seed.lengthFactor}, material).front();
   return seed;
 }
 
 std::vector<SeedDraw> SeedFactory::drawMany(dem::World& world, dem::MaterialId material, gsl_rng* rng,
                                             std::size_t count) const {
   std::vector<SeedDraw> seeds;
-  std::vector<dem::ClumpShape> shapes;
+  std::vector<double> factors;
   for (std::size_t i = 0; i < count; ++i) {
     seeds.push_back(drawUntyped(rng));
-    shapes.push_back(seeds.back().shape);
+    factors.push_back(seeds.back().lengthFactor);
   }
-  const std::vector<dem::ClumpTypeId> types = world.addClumpTypes(shapes, material);
+  const std::vector<dem::ClumpTypeId> types = world.addScaledClumpTypes(base_, factors, material);
   for (std::size_t i = 0; i < count; ++i) seeds[i].type = types[i];
   return seeds;
 }

@@ -21,20 +21,21 @@ namespace repose::cli {
 /// One seed to be created: its template (scaled to its drawn volume) and orientation.
 struct SeedDraw {
   dem::ClumpTypeId type = 0;
+  double lengthFactor = 1;  ///< the shape is the factory's base enlarged by it
   dem::ClumpShape shape;
   Eigen::Quaterniond orientation;
 };
 
 /// Draws seeds one at a time; each gets its own clump type, scaled so that the union of its
-/// spheres has the drawn volume (normal, redrawn beyond mean ± truncate·SD).
+/// spheres has the drawn volume (normal, redrawn beyond mean ± truncate·SD). The types' mass
+/// properties are the base's scaled (dem::World::addScaledClumpTypes): one integral per call.
 class SeedFactory {
  public:
   SeedFactory(const dem::ClumpShape& base, const HeapConfig& config);
   /// Draws a seed and adds its clump type to `world`.
   SeedDraw draw(dem::World& world, dem::MaterialId material, gsl_rng* rng) const;
   /// Draws `count` seeds, as `count` calls of draw would (the same shapes, orientations and
-  /// types), with their clump types added together (dem::World::addClumpTypes: on the world's
-  /// threads).
+  /// types), with their clump types added together: the base integrated once for all of them.
   std::vector<SeedDraw> drawMany(dem::World& world, dem::MaterialId material, gsl_rng* rng, std::size_t count) const;
   /// The extreme sphere radii any draw can have [m] (at the truncation).
   double smallestRadius() const { return minRadius_ * scale(-config_.volumeTruncateSd); }

@@ -100,4 +100,15 @@ MassProperties computeMassProperties(const ClumpShape& shape, double density, in
   return p;
 }
 
+MassProperties scaledMassProperties(const MassProperties& properties, double factor) {
+  const double k3 = factor * factor * factor, k5 = k3 * factor * factor;
+  MassProperties p = properties;
+  p.volume *= k3;
+  p.mass *= k3;
+  p.centreOfMass *= factor;
+  p.inertia *= k5;
+  p.principalMoments *= k5;
+  return p;
+}
+
 }  // namespace dem

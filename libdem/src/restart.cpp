@@ -15,12 +15,15 @@ namespace dem {
 
 namespace {
 
-// The last character is the format's version: a change to the saved state bumps it. RST5 adds
+// The last character is the format's version: a change to the saved state bumps it. RST6 stores
+// each clump type's mass properties: a type may have scaled ones (World::addScaledClumpTypes),
+// which an integral of its shape on loading would match only to rounding, and a resumed run must
+// go on with the same bits. RST5, still read (its types integrated again, as they were made), adds
 // WorldDef::sphereOrientation to the definition. RST4, still read, stores the type C rolling
 // springs apart from the tangential ones (none for the other models) and a pair's R* and m*
 // together; RST3, still read, stored both springs in one 48-byte history per pair and wall slot,
 // and R* and m* in two arrays. Both were written by builds that integrated every orientation.
-constexpr char kMagic[16] = "REPOSE-DEM-RST5";
+constexpr char kMagic[16] = "REPOSE-DEM-RST6";
 constexpr char kOldestVersion = '3';
 constexpr std::size_t kMagicStem = 14;  // "REPOSE-DEM-RST"
 
@@ -47,7 +50,7 @@ struct Writer {
 struct Reader {
   std::istream& in;
   const std::string& path;
-  int version = 5;  ///< the file's format, RST3 to RST5
+  int version = 6;  ///< the file's format, RST3 to RST6
   bool rst3() const { return version == 3; }
   void check() const {
     if (!in) throw std::runtime_error("restart file " + path + ": truncated or unreadable");
@@ -78,6 +81,13 @@ struct Reader {
     return s;
   }
 };
+
+// Same order for writing (M const) and reading.
+template <typename Io, typename M>
+void massProperties(Io& io, M& m) {
+  io.pod(m.volume), io.pod(m.mass), io.pod(m.centreOfMass);
+  io.pod(m.inertia), io.pod(m.principalMoments), io.pod(m.principalAxes);
+}
 
 void writeDef(Writer& w, const WorldDef& d) {
   w.pod(d.gravity);
@@ -215,6 +225,7 @@ void World::saveRestart(const std::string& path) const {
           w.pod(t.material);
           w.vec(t.shape.centres);
           w.vec(t.shape.radii);
+          massProperties(w, t.mass);
         }
         w.vec(s.walls);
         w.vec(s.bodies.type);
@@ -253,7 +264,18 @@ World World::loadRestart(const std::string& path) {
     ClumpShape shape;
     r.vec(shape.centres);
     r.vec(shape.radii);
-    world.addClumpType(shape, material);
+    if (r.version < 6) {
+      world.addClumpType(shape, material);
+      continue;
+    }
+    MassProperties mass;
+    massProperties(r, mass);
+    if (shape.radii.empty() || shape.radii.size() != shape.centres.size() || !(mass.volume > 0) || !(mass.mass > 0) ||
+        !(mass.principalMoments.minCoeff() > 0))
+      throw std::runtime_error("restart file " + path + ": clump type " + std::to_string(t) +
+                               ": corrupt shape or mass properties");
+    world.impl_->requireTypesAddable(material);
+    world.impl_->storeClumpType(shape, material, mass);
   }
   Impl& s = *world.impl_;
   r.vec(s.walls);

@@ -136,6 +136,23 @@ std::vector<ClumpTypeId> World::addClumpTypes(const std::vector<ClumpShape>& sha
   return ids;
 }
 
+std::vector<ClumpTypeId> World::addScaledClumpTypes(const ClumpShape& base, const std::vector<double>& factors,
+                                                    MaterialId material) {
+  Impl& w = *impl_;
+  w.requireTypesAddable(material);
+  for (std::size_t i = 0; i < factors.size(); ++i)
+    if (!(factors[i] > 0) || !std::isfinite(factors[i]))
+      throw std::invalid_argument("addScaledClumpTypes: factor " + std::to_string(i) + " is " +
+                                  std::to_string(factors[i]) + ", must be finite and > 0");
+  std::vector<ClumpTypeId> ids;
+  if (factors.empty()) return ids;
+  const MassProperties unit = massPropertiesOf(base, w.materials.material(material).density);
+  ids.reserve(factors.size());
+  for (const double k : factors)
+    ids.push_back(w.storeClumpType(scaledClumpShape(base, k), material, scaledMassProperties(unit, k)));
+  return ids;
+}
+
 std::size_t World::addClump(ClumpTypeId type, const ClumpInit& init) {
   Impl& w = *impl_;
   if (type >= w.types.size()) throw std::invalid_argument("addClump: unknown clump type " + std::to_string(type));

@@ -31,8 +31,10 @@ fs::path freshDir(const std::string& name) {
   return d;
 }
 
+// One viewing plane for the geometric angle: quarter wedges of a heap this small can hold too few
+// profile points for a slope (tests/cli/simulate_test.cpp, tinyConfig).
 const json kTinySimulation = json::parse(R"({
-  "name": "tiny", "seed": {"spheres": 5}, "fill": {"count": 150}, "measure": {"azimuth_slices": 2},
+  "name": "tiny", "seed": {"spheres": 5}, "fill": {"count": 150}, "measure": {"azimuth_slices": 1},
   "stages": {"settle": {"min_time_s": 0.02, "max_time_s": 0.15},
              "heap_settle": {"min_time_s": 0.02, "max_time_s": 0.2}},
   "output": {"render": false}, "solver": {"threads": 1}})");
@@ -305,11 +307,13 @@ TEST_CASE("calibrate: a verification round that misses moves the point by the of
   c["surface"] = {{"design", "grid"}};
   c["verification"] = {{"repeats", 3}, {"rounds", 2}, {"tolerance_pct", 1e-6}};
   // Near the middle of what the tiny heap gives over A's range (the surface grid's means span
-  // about 15.7–18.5° since the twelfth session's change of the bodies' order in memory, 15–20°
-  // after the eleventh's and 12–17° before: a 150-seed heap is chaotic, and the last bits of
-  // every run changed), so that the target moved by the first round's offset (a few degrees with
-  // 3 tiny heaps) stays in reach. At 17.5° the first round's offset once took it out of reach.
-  c["target"]["mean_deg"] = 17.0;
+  // about 17.3–20.0° since the seeds' mass properties are scaled from their base's and the heap is
+  // measured in one plane, 15.7–18.5° after the twelfth session's change of the bodies' order in
+  // memory, 15–20° after the eleventh's and 12–17° before: a 150-seed heap is chaotic, and the
+  // last bits of every run changed), so that the target moved by the first round's offset (a few
+  // degrees with 3 tiny heaps) stays in reach. At 17.5° the first round's offset once took it out
+  // of reach of the 15.7–18.5° surface.
+  c["target"]["mean_deg"] = 18.7;
   // 150 seeds make a heap so small that one fill in a few has too few profile points on a side
   // to measure; this test is about the rounds, so such a run is left out, not fatal.
   c["on_failure"] = "continue";
@@ -324,7 +328,7 @@ TEST_CASE("calibrate: a verification round that misses moves the point by the of
   CHECK(second != first);
   // The second point is where the surface predicts the target less the first round's offset.
   const double offset = rounds[0]["mean_deg"].get<double>() - rounds[0]["predicted_deg"].get<double>();
-  CHECK(rounds[1]["predicted_deg"].get<double>() == doctest::Approx(17.0 - offset).epsilon(1e-6));
+  CHECK(rounds[1]["predicted_deg"].get<double>() == doctest::Approx(18.7 - offset).epsilon(1e-6));
   // The report's verification and the calibrated config are the last round's: seeds 1004–1006,
   // less any run of that round left out (failed_runs names it by its index in the stage).
   json seeds = json::array();

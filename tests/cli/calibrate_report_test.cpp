@@ -52,11 +52,11 @@ struct CalibrateScratch {
 };
 
 // One factor, screening, ascent and surface skipped: only the verification (when not skipped)
-// simulates anything.
+// simulates anything. One viewing plane for the geometric angle, as in calibrate_command_test.cpp.
 json photoCalibration(const json& photos) {
   json c = json::parse(R"({
     "simulation": {"name": "tiny", "seed": {"spheres": 5}, "fill": {"count": 150},
-                   "measure": {"azimuth_slices": 2},
+                   "measure": {"azimuth_slices": 1},
                    "stages": {"settle": {"min_time_s": 0.02, "max_time_s": 0.15},
                               "heap_settle": {"min_time_s": 0.02, "max_time_s": 0.2}},
                    "output": {"render": false, "views_deg": [0, 90]}, "solver": {"threads": 1}},

@@ -47,6 +47,7 @@ TEST_CASE("seed factory: seeds drawn together are those drawn one at a time, typ
   for (std::size_t i = 0; i < count; ++i) {
     CAPTURE(i);
     CHECK(seeds[i].type == expected[i].type);
+    CHECK(seeds[i].lengthFactor == expected[i].lengthFactor);
     CHECK(seeds[i].shape.radii == expected[i].shape.radii);
     CHECK(seeds[i].shape.centres == expected[i].shape.centres);
     CHECK(seeds[i].orientation.coeffs() == expected[i].orientation.coeffs());

@@ -14,14 +14,16 @@ using nlohmann::json;
 
 namespace {
 
-// A heap small enough for a unit test: 200 five-sphere seeds, short stage limits, two viewing
-// planes for the geometric angle (a heap this small has too few seeds for thin wedges).
+// A heap small enough for a unit test: 200 five-sphere seeds, short stage limits, one viewing
+// plane for the geometric angle. A heap this small is a low mound with a flat top: in quarter
+// wedges (two planes) one side in about eight random fills had only 2 profile points in the fit
+// window, too few for a slope; the half planes of one view had 5-10 in each of eight.
 fs::path tinyConfig(const fs::path& dir, const json& extra = json::object()) {
   fs::create_directories(dir);
   json c = {{"name", "tiny"},
             {"seed", {{"spheres", 5}}},
             {"fill", {{"count", 200}}},
-            {"measure", {{"azimuth_slices", 2}}},
+            {"measure", {{"azimuth_slices", 1}}},
             {"stages",
              {{"settle", {{"ke_per_particle_j", 1e-8}, {"min_time_s", 0.02}, {"max_time_s", 0.4}}},
               {"heap_settle", {{"ke_per_particle_j", 1e-8}, {"min_time_s", 0.05}, {"max_time_s", 0.6}}}}},

@@ -9,6 +9,7 @@
 #include <doctest/doctest.h>
 
 #include "repose/dem/scenarios.h"
+#include "same_mass_properties.h"
 
 namespace {
 
@@ -17,14 +18,15 @@ std::string tempPath(const std::string& name) {
 }
 
 // A restart file of an earlier format in tests/data/dem, checked against what its writer printed:
-// the step count, the touching pairs and the digest, and that it resumes with every orientation
-// integrated, as its writer did.
-dem::World loadOldRestart(const std::string& name, std::int64_t steps, std::size_t contacts, std::uint64_t digest) {
+// the step count, the touching pairs and the digest, and that it resumes integrating the
+// orientations of single spheres as its writer did (RST3 and RST4 writers integrated every one).
+dem::World loadOldRestart(const std::string& name, std::int64_t steps, std::size_t contacts, std::uint64_t digest,
+                          bool sphereOrientation = true) {
   dem::World old = dem::World::loadRestart(std::string(REPOSE_TEST_DATA_DIR) + "/dem/" + name);
   CHECK(old.stepCount() == steps);
   CHECK(old.contactCount() == contacts);
   CHECK(old.stateHash() == digest);
-  CHECK(old.definition().sphereOrientation);
+  CHECK(old.definition().sphereOrientation == sphereOrientation);
   return old;
 }
 
@@ -76,7 +78,7 @@ TEST_CASE("dem restart: a file from another format version is rejected as such, 
     f.seekp(14);
     f.put('2');  // the format version before the contact-pass change
   }
-  CHECK_THROWS_WITH_AS(dem::World::loadRestart(path), doctest::Contains("format RST2, this build reads RST3 to RST5"),
+  CHECK_THROWS_WITH_AS(dem::World::loadRestart(path), doctest::Contains("format RST2, this build reads RST3 to RST6"),
                        std::runtime_error);
   std::remove(path.c_str());
 }
@@ -87,7 +89,7 @@ TEST_CASE("dem restart: a file from another format version is rejected as such, 
 TEST_CASE("dem restart: a format RST3 file of the previous version resumes with its rolling springs") {
   // The digest covers the tangential and the rolling springs of every contact, as in RST3.
   dem::World old = loadOldRestart("rst3_type_c.restart", 11619, 40, 0x5c59ecdad8bbb760ull);
-  // Saved again (RST5) and resumed, it continues as the world read from RST3 does.
+  // Saved again (RST6) and resumed, it continues as the world read from RST3 does.
   const std::string path = tempPath("repose_dem_restart_from_rst3.bin");
   old.saveRestart(path);
   dem::World resaved = dem::World::loadRestart(path);
@@ -97,6 +99,57 @@ TEST_CASE("dem restart: a format RST3 file of the previous version resumes with 
     resaved.step();
   }
   CHECK(resaved.stateHash() == old.stateHash());
+  std::remove(path.c_str());
+}
+
+// tests/data/dem/rst5_clumps.restart: 40 clumps of 3 spheres (BedDef, r 2 mm, spacing 1.01, initial
+// speed 1 m/s) after advance(30000), 67 touching pairs, written in format RST5 by libdem at c967896,
+// which printed its stateHash 678bd861819fe8ac and, after advance(500) more, c5fc7e88ecd85fd0. RST5
+// held no mass properties: the types are integrated again on loading, as their writer made them.
+TEST_CASE("dem restart: a format RST5 file of clumps goes on bit for bit as its writer did") {
+  dem::World old = loadOldRestart("rst5_clumps.restart", 30000, 67, 0x678bd861819fe8acull, false);
+  const std::string path = tempPath("repose_dem_restart_from_rst5.bin");
+  old.saveRestart(path);
+  dem::World resaved = dem::World::loadRestart(path);
+  CHECK(resaved.stateHash() == old.stateHash());
+  old.advance(500);
+  resaved.advance(500);
+  CHECK(old.stateHash() == 0xc5fc7e88ecd85fd0ull);
+  CHECK(resaved.stateHash() == old.stateHash());
+  std::remove(path.c_str());
+}
+
+TEST_CASE("dem restart: scaled clump types resume bit for bit, with their scaled mass properties") {
+  dem::WorldDef def;
+  dem::World world(def);
+  const auto m = world.addMaterial({8.4e6, 0.35, 461});
+  world.setPairProperties(m, m, {0.41, 0.4, 0.05});
+  dem::ClumpShape base;
+  base.centres = {{-1.2e-3, 0, 0}, {0, 0.2e-3, 0}, {1.2e-3, 0, 0.1e-3}};
+  base.radii = {1.0e-3, 1.3e-3, 0.9e-3};
+  const std::vector<double> factors{0.9, 1.0, 1.13, 1.27};
+  const std::vector<dem::ClumpTypeId> types = world.addScaledClumpTypes(base, factors, m);
+  world.addPlane({Eigen::Vector3d::Zero(), {0, 0, 1}, m, Eigen::Vector3d::Zero()});
+  for (std::size_t i = 0; i < 12; ++i) {
+    const Eigen::Vector3d at(6e-3 * static_cast<double>(i % 3), 4e-3 * static_cast<double>((i / 3) % 2),
+                             3e-3 + 6e-3 * static_cast<double>(i / 6));
+    world.addClump(types[i % types.size()],
+                   dem::Pose{at, Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * i, Eigen::Vector3d::UnitY()))});
+  }
+  world.advance(30000);
+  CHECK(world.contactCount() > 0);
+  const std::string path = tempPath("repose_dem_restart_scaled.bin");
+  world.saveRestart(path);
+  dem::World resumed = dem::World::loadRestart(path);
+  REQUIRE(resumed.clumpTypeCount() == types.size());
+  for (const dem::ClumpTypeId t : types) {
+    CAPTURE(t);
+    checkSameBits(world.clumpTypeMassProperties(t), resumed.clumpTypeMassProperties(t));
+  }
+  CHECK(resumed.stateHash() == world.stateHash());
+  world.advance(1000);
+  resumed.advance(1000);
+  CHECK(resumed.stateHash() == world.stateHash());
   std::remove(path.c_str());
 }
 

@@ -1,8 +1,10 @@
 // World API: input checks, contact model names, the instability guard, moving walls, outputs.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -13,6 +15,7 @@
 #include "repose/dem/output.h"
 #include "repose/dem/scenarios.h"
 #include "repose/dem/world.h"
+#include "same_mass_properties.h"
 
 namespace {
 
@@ -341,15 +344,6 @@ std::vector<dem::ClumpShape> mixedTemplates() {
   return shapes;
 }
 
-void checkSameBits(const dem::MassProperties& a, const dem::MassProperties& b) {
-  CHECK(a.volume == b.volume);
-  CHECK(a.mass == b.mass);
-  CHECK(a.centreOfMass == b.centreOfMass);
-  CHECK(a.inertia == b.inertia);
-  CHECK(a.principalMoments == b.principalMoments);
-  CHECK(a.principalAxes == b.principalAxes);
-}
-
 }  // namespace
 
 TEST_CASE("dem world: clump types added together match those added one by one, to the bit, on 1-3 threads") {
@@ -401,4 +395,64 @@ TEST_CASE("dem world: clump types added together add none when one template is b
                        std::invalid_argument);
   CHECK(w.clumpTypeCount() == 0);
   CHECK(w.addClumpTypes({}, m).empty());
+}
+
+TEST_CASE("dem world: scaled clump types have the integral's mass properties of their enlarged shapes") {
+  const std::vector<double> factors{0.8, 1.0, 1.37};
+  for (const dem::ClumpShape& base : mixedTemplates()) {
+    CAPTURE(base.radii.size());
+    dem::World scaled, integrated;
+    const auto ms = scaled.addMaterial({8.4e6, 0.35, 461.5}), mi = integrated.addMaterial({8.4e6, 0.35, 461.5});
+    const std::vector<dem::ClumpTypeId> ids = scaled.addScaledClumpTypes(base, factors, ms);
+    REQUIRE(ids.size() == factors.size());
+    for (std::size_t k = 0; k < factors.size(); ++k) {
+      CAPTURE(factors[k]);
+      CHECK(ids[k] == k);
+      const dem::ClumpShape enlarged = dem::scaledClumpShape(base, factors[k]);
+      for (std::size_t s = 0; s < base.radii.size(); ++s) {
+        CHECK(enlarged.radii[s] == base.radii[s] * factors[k]);
+        CHECK(enlarged.centres[s] == base.centres[s] * factors[k]);
+      }
+      const dem::MassProperties& a = scaled.clumpTypeMassProperties(ids[k]);
+      const dem::MassProperties& b = integrated.clumpTypeMassProperties(integrated.addClumpType(enlarged, mi));
+      // The integral of the enlarged shape samples it on a grid enlarged alike: rounding apart.
+      const double size = factors[k] * 1e-3;
+      CHECK(a.volume == doctest::Approx(b.volume).epsilon(1e-12));
+      CHECK(a.mass == doctest::Approx(b.mass).epsilon(1e-12));
+      CHECK((a.centreOfMass - b.centreOfMass).norm() <= 1e-12 * size);
+      CHECK((a.inertia - b.inertia).norm() <= 1e-11 * b.inertia.norm());
+      CHECK((a.principalMoments - b.principalMoments).norm() <= 1e-11 * b.principalMoments.norm());
+      // A body of each is placed alike: the same radii, sphere centres to rounding.
+      dem::Pose pose;
+      pose.position = {0.01, 0.02, 0.03};
+      pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+      dem::World pa, pb;
+      const auto ma = pa.addMaterial({}), mb = pb.addMaterial({});
+      pa.addClump(pa.addScaledClumpTypes(base, {factors[k]}, ma).front(), pose);
+      pb.addClump(pb.addClumpType(enlarged, mb), pose);
+      for (std::size_t s = 0; s < pa.sphereCount(); ++s) {
+        CHECK(pa.sphereRadius(s) == pb.sphereRadius(s));
+        CHECK((pa.spherePosition(s) - pb.spherePosition(s)).norm() <= 1e-12 * size);
+      }
+    }
+  }
+}
+
+TEST_CASE("dem world: scaled clump types add none when a factor or the base is bad, and the error names it") {
+  dem::World w;
+  const auto m = w.addMaterial({});
+  const dem::ClumpShape base = mixedTemplates()[2];
+  for (const double bad : {0.0, -1.0, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    CAPTURE(bad);
+    CHECK_THROWS_WITH_AS(w.addScaledClumpTypes(base, {1.0, bad}, m),
+                         doctest::Contains("addScaledClumpTypes: factor 1 is "), std::invalid_argument);
+    CHECK(w.clumpTypeCount() == 0);
+  }
+  dem::ClumpShape broken = base;
+  broken.radii[0] = 0;
+  CHECK_THROWS_AS(w.addScaledClumpTypes(broken, {1.0}, m), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(w.addScaledClumpTypes(base, {1.0}, m + 1), doctest::Contains("unknown material id"),
+                       std::invalid_argument);
+  CHECK(w.clumpTypeCount() == 0);
+  CHECK(w.addScaledClumpTypes(base, {}, m).empty());
 }

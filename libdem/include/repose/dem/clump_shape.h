@@ -14,4 +14,7 @@ struct ClumpShape {
   std::vector<double> radii;             ///< sphere radii [m], > 0, one per centre
 };
 
+/// `shape` enlarged about its frame's origin by `factor`: every centre and radius times it.
+ClumpShape scaledClumpShape(const ClumpShape& shape, double factor);
+
 }  // namespace dem

@@ -24,4 +24,10 @@ struct MassProperties {
 /// empty shape, a non-positive radius or density, or resolution < 8.
 MassProperties computeMassProperties(const ClumpShape& shape, double density, int resolution = 400);
 
+/// The mass properties of a shape enlarged by `factor` (scaledClumpShape), same density, from
+/// those of the shape itself: volume and mass times factor³, centre of mass times factor, inertia
+/// and principal moments times factor⁵, the same principal axes. computeMassProperties of the
+/// enlarged shape samples it on a grid enlarged alike, so the two agree to rounding.
+MassProperties scaledMassProperties(const MassProperties& properties, double factor);
+
 }  // namespace dem

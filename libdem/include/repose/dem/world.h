@@ -50,6 +50,12 @@ class World {
   /// one template per thread at a time. If a template is invalid, no type is added and the error
   /// names the first one.
   std::vector<ClumpTypeId> addClumpTypes(const std::vector<ClumpShape>& shapes, MaterialId material);
+  /// Stores one template per factor, each `base` enlarged by it (scaledClumpShape), in order.
+  /// The base's mass properties are integrated once and scaled (scaledMassProperties): a seed
+  /// population of one shape in many sizes costs one integral, not one per seed. Each factor
+  /// must be finite and > 0; if one is not, or the base is invalid, no type is added.
+  std::vector<ClumpTypeId> addScaledClumpTypes(const ClumpShape& base, const std::vector<double>& factors,
+                                               MaterialId material);
   /// Adds one instance (also during a run, e.g. a particle factory); returns its body index.
   std::size_t addClump(ClumpTypeId type, const ClumpInit& init);
   std::size_t addClump(ClumpTypeId type, const Pose& pose) { return addClump(type, ClumpInit{pose}); }
