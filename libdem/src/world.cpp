@@ -146,7 +146,11 @@ std::vector<ClumpTypeId> World::addScaledClumpTypes(const ClumpShape& base, cons
                                   std::to_string(factors[i]) + ", must be finite and > 0");
   std::vector<ClumpTypeId> ids;
   if (factors.empty()) return ids;
-  const MassProperties unit = massPropertiesOf(base, w.materials.material(material).density);
+  const double density = w.materials.material(material).density;
+  const std::optional<Impl::ScaledBase>& last = w.lastScaledBase;
+  if (!last || last->density != density || last->shape.radii != base.radii || last->shape.centres != base.centres)
+    w.lastScaledBase = Impl::ScaledBase{base, density, massPropertiesOf(base, density)};
+  const MassProperties& unit = w.lastScaledBase->unit;
   ids.reserve(factors.size());
   for (const double k : factors)
     ids.push_back(w.storeClumpType(scaledClumpShape(base, k), material, scaledMassProperties(unit, k)));

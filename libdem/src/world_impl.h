@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -199,6 +200,14 @@ struct World::Impl {
   MaterialTable materials;
   std::vector<ClumpType> types;
   std::vector<BodyConstants> typeConstants;  ///< per clump type
+  /// addScaledClumpTypes' last base, with its density and integral: a particle factory that adds
+  /// its seeds one at a time, during a run, integrates its base once.
+  struct ScaledBase {
+    ClumpShape shape;
+    double density = 0;
+    MassProperties unit;
+  };
+  std::optional<ScaledBase> lastScaledBase;
   std::vector<Wall> walls;
   Bodies bodies;
   Spheres spheres;

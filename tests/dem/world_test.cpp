@@ -456,3 +456,26 @@ TEST_CASE("dem world: scaled clump types add none when a factor or the base is b
   CHECK(w.clumpTypeCount() == 0);
   CHECK(w.addScaledClumpTypes(base, {}, m).empty());
 }
+
+TEST_CASE("dem world: scaled clump types added one call at a time are those added in one call") {
+  const std::vector<dem::ClumpShape> bases = mixedTemplates();
+  const std::vector<double> factors{0.9, 1.2, 1.05};
+  dem::World together, heavyAlone, oneByOne;
+  const auto mt = together.addMaterial({8.4e6, 0.35, 461.5});
+  const auto mh = heavyAlone.addMaterial({8.4e6, 0.35, 900});
+  const auto mo = oneByOne.addMaterial({8.4e6, 0.35, 461.5}), moHeavy = oneByOne.addMaterial({8.4e6, 0.35, 900});
+  const std::vector<dem::ClumpTypeId> seeds = together.addScaledClumpTypes(bases[0], factors, mt);
+  const std::vector<dem::ClumpTypeId> others = heavyAlone.addScaledClumpTypes(bases[1], factors, mh);
+  for (std::size_t i = 0; i < factors.size(); ++i) {
+    CAPTURE(i);
+    // Another base, and the same base with another density, in between: the integral kept from
+    // one call must not serve another base or density.
+    const dem::ClumpTypeId other = oneByOne.addScaledClumpTypes(bases[1], {factors[i]}, moHeavy).front();
+    const dem::ClumpTypeId heavySeed = oneByOne.addScaledClumpTypes(bases[0], {factors[i]}, moHeavy).front();
+    const dem::ClumpTypeId seed = oneByOne.addScaledClumpTypes(bases[0], {factors[i]}, mo).front();
+    checkSameBits(oneByOne.clumpTypeMassProperties(other), heavyAlone.clumpTypeMassProperties(others[i]));
+    checkSameBits(oneByOne.clumpTypeMassProperties(seed), together.clumpTypeMassProperties(seeds[i]));
+    CHECK(oneByOne.clumpTypeMassProperties(heavySeed).mass ==
+          doctest::Approx(together.clumpTypeMassProperties(seeds[i]).mass * 900 / 461.5).epsilon(1e-12));
+  }
+}

@@ -52,8 +52,9 @@ class World {
   std::vector<ClumpTypeId> addClumpTypes(const std::vector<ClumpShape>& shapes, MaterialId material);
   /// Stores one template per factor, each `base` enlarged by it (scaledClumpShape), in order.
   /// The base's mass properties are integrated once and scaled (scaledMassProperties): a seed
-  /// population of one shape in many sizes costs one integral, not one per seed. Each factor
-  /// must be finite and > 0; if one is not, or the base is invalid, no type is added.
+  /// population of one shape in many sizes costs one integral, not one per seed, also when its
+  /// seeds come one call at a time (the last base's integral is kept). Each factor must be finite
+  /// and > 0; if one is not, or the base is invalid, no type is added.
   std::vector<ClumpTypeId> addScaledClumpTypes(const ClumpShape& base, const std::vector<double>& factors,
                                                MaterialId material);
   /// Adds one instance (also during a run, e.g. a particle factory); returns its body index.
