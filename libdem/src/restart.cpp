@@ -259,13 +259,23 @@ World World::loadRestart(const std::string& path) {
       if (b >= a) world.setPairProperties(static_cast<MaterialId>(a), static_cast<MaterialId>(b), p);
     }
   const auto nt = r.pod<std::uint64_t>();
+  // RST3 to RST5 held the shapes only: their types are integrated again, as their writers made
+  // them, each run of one material together on the world's threads (the ids and bits of one by one).
+  std::vector<ClumpShape> integrate;
+  MaterialId integrateMaterial = 0;
+  auto integratePending = [&] {
+    if (!integrate.empty()) world.addClumpTypes(integrate, integrateMaterial);
+    integrate.clear();
+  };
   for (std::uint64_t t = 0; t < nt; ++t) {
     const auto material = r.pod<MaterialId>();
     ClumpShape shape;
     r.vec(shape.centres);
     r.vec(shape.radii);
     if (r.version < 6) {
-      world.addClumpType(shape, material);
+      if (material != integrateMaterial) integratePending();
+      integrateMaterial = material;
+      integrate.push_back(std::move(shape));
       continue;
     }
     MassProperties mass;
@@ -277,6 +287,7 @@ World World::loadRestart(const std::string& path) {
     world.impl_->requireTypesAddable(material);
     world.impl_->storeClumpType(shape, material, mass);
   }
+  integratePending();
   Impl& s = *world.impl_;
   r.vec(s.walls);
   std::vector<std::uint32_t> types;
