@@ -34,9 +34,9 @@ SideProfile fitSide(const std::vector<Eigen::Vector3d>& c, const std::vector<dou
   for (const auto& [k, z] : top)
     if (z >= zLow && z <= zHigh) pts.emplace_back((static_cast<double>(k) + 0.5) * bin, z);
   if (pts.size() < 3)
-    throw std::runtime_error("no heap slope on the " + name + " side at azimuth " +
-                             std::to_string(static_cast<int>(std::lround(azimuth * kDeg))) + "° (" +
-                             std::to_string(pts.size()) + " profile points in the fit window)");
+    throw TooFewProfilePoints("no heap slope on the " + name + " side at azimuth " +
+                              std::to_string(static_cast<int>(std::lround(azimuth * kDeg))) + "° (" +
+                              std::to_string(pts.size()) + " profile points in the fit window)");
   const auto fit = image::fitLeastSquares(pts);
   return {image::reposeAngleDeg(fit.slope), fit.slope, fit.r2, fit.points};
 }
@@ -92,7 +92,7 @@ nlohmann::json toJson(const HeapAngle& a) {
                       {"right_deg", s.right.angleDeg},
                       {"left", side(s.left)},
                       {"right", side(s.right)}});
-  return {{"left_deg", a.leftDeg}, {"right_deg", a.rightDeg}, {"mean_deg", a.meanDeg},
+  return {{"left_deg", a.leftDeg}, {"right_deg", a.rightDeg},      {"mean_deg", a.meanDeg},
           {"sd_deg", a.sdDeg},     {"height_mm", a.heightM * 1e3}, {"axis_mm", {a.axis.x() * 1e3, a.axis.y() * 1e3}},
           {"slices", slices}};
 }

@@ -477,6 +477,13 @@ json HeapTest::run() {
     // The simulation is kept: its final state and an incomplete result say what happened.
     dem::writeSpheresCsv(w, (ctl_.outDir / "final_state.csv").string());
     result_["error"] = std::string("heap not measurable: ") + e.what();
+    if (dynamic_cast<const TooFewProfilePoints*>(&e)) {
+      const std::string n = std::to_string(c_.azimuthSlices);
+      result_["error"] = result_["error"].get<std::string>() + "; with /measure/azimuth_slices = " + n +
+                         " each side is a wedge of 180°/" + n +
+                         ": fewer slices, a wider fit window (/measure/window_low, /measure/window_high) or more "
+                         "seeds give a side more points";
+    }
     writeResult(false);
     throw std::runtime_error(result_["error"].get<std::string>() + "; final state in " + ctl_.outDir.string());
   }

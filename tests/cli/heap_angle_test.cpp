@@ -60,4 +60,5 @@ TEST_CASE("geometric heap angle refuses a flat layer") {
   }
   CHECK_THROWS_WITH_AS(repose::cli::measureHeapAngle(c, r, {0, 0}), doctest::Contains("no heap slope"),
                        std::runtime_error);
+  CHECK_THROWS_AS(repose::cli::measureHeapAngle(c, r, {0, 0}), repose::cli::TooFewProfilePoints);
 }

@@ -160,6 +160,24 @@ json physicsOf(json result) {
 
 }  // namespace
 
+TEST_CASE("simulate: a heap too small for its wedges says which settings give a side more points") {
+  const auto dir = scratch("wedges");
+  // 60 seeds in wedges of 2°: some side has fewer than 3 radial bins in the fit window.
+  const auto cfg = tinyConfig(
+      dir, {{"fill", {{"count", 60}}}, {"measure", {{"azimuth_slices", 90}}}, {"output", {{"render", false}}}});
+  const auto r = runRepose("simulate '" + cfg.string() + "' --out '" + (dir / "out").string() + "' --threads 1");
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.find("heap not measurable: no heap slope") != std::string::npos);
+  CHECK(r.err.find("with /measure/azimuth_slices = 90 each side is a wedge of 180°/90: fewer slices") !=
+        std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);  // one line
+  const json partial = json::parse(readWhole(dir / "out" / "result.json"));
+  CHECK(partial["complete"] == false);
+  CHECK(partial["error"].get<std::string>().find("/measure/window_low") != std::string::npos);
+  CHECK(fs::exists(dir / "out" / "final_state.csv"));
+  fs::remove_all(dir);
+}
+
 TEST_CASE("simulate: a rain fill generates every seed under the top face and reproduces from its random seed") {
   const auto dir = scratch("rain");
   // The tiny heap filled by the particle factory, no rendering: 200 seeds at 1000 per second
