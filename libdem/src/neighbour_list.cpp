@@ -187,13 +187,8 @@ void World::Impl::buildList() {
     mine.cursor.assign(n, 0);
     mine.firstRow.assign(nb, static_cast<std::uint32_t>(n));
     mine.lastRow.assign(nb, 0);
-    for (std::size_t i = lo; i < hi; ++i)
-      for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p) {
-        const std::uint32_t j = pairs.j[p], b = spheres.body[j], row = static_cast<std::uint32_t>(i);
-        ++mine.cursor[j];
-        if (mine.firstRow[b] == n) mine.firstRow[b] = row;
-        mine.lastRow[b] = row;
-      }
+    for (std::uint32_t p = pairs.rowStart[lo]; p < pairs.rowStart[hi]; ++p) ++mine.cursor[pairs.j[p]];
+    foldColumnRows(lo, hi, mine.firstRow, mine.lastRow);
 #pragma omp barrier
 #pragma omp single
     {
@@ -263,11 +258,16 @@ void World::Impl::findColumnRows() {
   const std::size_t n = spheres.size();
   pairs.firstColumnRow.assign(bodies.size(), static_cast<std::uint32_t>(n));
   pairs.lastColumnRow.assign(bodies.size(), 0);
-  for (std::size_t i = 0; i < n; ++i)
+  foldColumnRows(0, n, pairs.firstColumnRow, pairs.lastColumnRow);
+}
+
+void World::Impl::foldColumnRows(std::size_t lo, std::size_t hi, std::vector<std::uint32_t>& first,
+                                 std::vector<std::uint32_t>& last) const {
+  for (std::size_t i = lo; i < hi; ++i)
     for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p) {
       const std::uint32_t b = spheres.body[pairs.j[p]], row = static_cast<std::uint32_t>(i);
-      pairs.firstColumnRow[b] = std::min(pairs.firstColumnRow[b], row);
-      pairs.lastColumnRow[b] = std::max(pairs.lastColumnRow[b], row);
+      first[b] = std::min(first[b], row);
+      last[b] = std::max(last[b], row);
     }
 }
 

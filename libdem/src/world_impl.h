@@ -308,6 +308,10 @@ struct World::Impl {
   bool wallsMovedOn() const;            // a wall is more than half the skin from wallPointAtNear, or new
   void buildList();                     // cell grid and Verlet list, history carried over
   void findColumnRows();                // PairList::firstColumnRow and lastColumnRow from the rows
+  /// Per body, the lowest and highest of the rows [lo, hi) that write one of its column slots,
+  /// folded into `first` and `last` (which start at the sphere count and 0).
+  void foldColumnRows(std::size_t lo, std::size_t hi, std::vector<std::uint32_t>& first,
+                      std::vector<std::uint32_t>& last) const;
   /// Puts bodies and spheres in the order of their cells (cell_order.h) on a grid of half the
   /// list's cells (lo, cell, dims: the list's grid) and renumbers the old list in oldPairs; false
   /// if the order was already right.
