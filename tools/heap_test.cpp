@@ -476,16 +476,16 @@ json HeapTest::run() {
   } catch (const std::exception& e) {
     // The simulation is kept: its final state and an incomplete result say what happened.
     dem::writeSpheresCsv(w, (ctl_.outDir / "final_state.csv").string());
-    result_["error"] = std::string("heap not measurable: ") + e.what();
+    std::string error = std::string("heap not measurable: ") + e.what();
     if (dynamic_cast<const TooFewProfilePoints*>(&e)) {
       const std::string n = std::to_string(c_.azimuthSlices);
-      result_["error"] = result_["error"].get<std::string>() + "; with /measure/azimuth_slices = " + n +
-                         " each side is a wedge of 180°/" + n +
-                         ": fewer slices, a wider fit window (/measure/window_low, /measure/window_high) or more "
-                         "seeds give a side more points";
+      error += "; with /measure/azimuth_slices = " + n + " each side is a wedge of 180°/" + n +
+               ": fewer slices, a wider fit window (/measure/window_low, /measure/window_high) or more seeds give a "
+               "side more points";
     }
+    result_["error"] = error;
     writeResult(false);
-    throw std::runtime_error(result_["error"].get<std::string>() + "; final state in " + ctl_.outDir.string());
+    throw std::runtime_error(error + "; final state in " + ctl_.outDir.string());
   }
   if (c_.render && !c_.viewsDeg.empty())
     result_["image"] = renderAndMeasure(centres, radii, c_, ctl_.outDir, warnings_);
