@@ -269,6 +269,9 @@ World World::loadRestart(const std::string& path) {
   };
   for (std::uint64_t t = 0; t < nt; ++t) {
     const auto material = r.pod<MaterialId>();
+    if (material >= nm)
+      throw std::runtime_error("restart file " + path + ": clump type " + std::to_string(t) + ": unknown material id " +
+                               std::to_string(material));
     ClumpShape shape;
     r.vec(shape.centres);
     r.vec(shape.radii);
@@ -284,7 +287,7 @@ World World::loadRestart(const std::string& path) {
         !(mass.principalMoments.minCoeff() > 0))
       throw std::runtime_error("restart file " + path + ": clump type " + std::to_string(t) +
                                ": corrupt shape or mass properties");
-    world.impl_->requireTypesAddable(material);
+    world.impl_->requireTypesAddable(material, "loadRestart");
     world.impl_->storeClumpType(shape, material, mass);
   }
   integratePending();

@@ -58,7 +58,7 @@ namespace {
 MassProperties massPropertiesOf(const ClumpShape& shape, double density) {
   if (shape.radii.size() != 1 || shape.centres.size() != 1) return computeMassProperties(shape, density);
   const double r = shape.radii[0];
-  if (!(r > 0)) throw std::invalid_argument("addClumpType: sphere radius must be > 0, got " + std::to_string(r));
+  if (!(r > 0)) throw std::invalid_argument("sphere 0 has radius " + std::to_string(r) + ", must be > 0");
   MassProperties m;
   m.volume = 4.0 / 3.0 * M_PI * r * r * r;
   m.mass = density * m.volume;
@@ -70,13 +70,13 @@ MassProperties massPropertiesOf(const ClumpShape& shape, double density) {
 
 }  // namespace
 
-void World::Impl::requireTypesAddable(MaterialId material) const {
+void World::Impl::requireTypesAddable(MaterialId material, const char* caller) const {
   if (material >= materials.size())
-    throw std::invalid_argument("addClumpType: unknown material id " + std::to_string(material));
+    throw std::invalid_argument(std::string(caller) + ": unknown material id " + std::to_string(material));
   if (dt > 0 && def.timeStep == 0)
-    throw std::logic_error(
-        "addClumpType: the Rayleigh time step was fixed by the first step; add clump types before stepping or set "
-        "WorldDef::timeStep");
+    throw std::logic_error(std::string(caller) +
+                           ": the Rayleigh time step was fixed by the first step; add clump types before stepping or "
+                           "set WorldDef::timeStep");
 }
 
 ClumpTypeId World::Impl::storeClumpType(const ClumpShape& shape, MaterialId material, const MassProperties& mass) {
@@ -101,13 +101,19 @@ ClumpTypeId World::Impl::storeClumpType(const ClumpShape& shape, MaterialId mate
 
 ClumpTypeId World::addClumpType(const ClumpShape& shape, MaterialId material) {
   Impl& w = *impl_;
-  w.requireTypesAddable(material);
-  return w.storeClumpType(shape, material, massPropertiesOf(shape, w.materials.material(material).density));
+  w.requireTypesAddable(material, "addClumpType");
+  MassProperties mass;
+  try {
+    mass = massPropertiesOf(shape, w.materials.material(material).density);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("addClumpType: ") + e.what());
+  }
+  return w.storeClumpType(shape, material, mass);
 }
 
 std::vector<ClumpTypeId> World::addClumpTypes(const std::vector<ClumpShape>& shapes, MaterialId material) {
   Impl& w = *impl_;
-  w.requireTypesAddable(material);
+  w.requireTypesAddable(material, "addClumpTypes");
   const double density = w.materials.material(material).density;
   const auto count = static_cast<std::ptrdiff_t>(shapes.size());
   std::vector<MassProperties> mass(shapes.size());
@@ -139,7 +145,7 @@ std::vector<ClumpTypeId> World::addClumpTypes(const std::vector<ClumpShape>& sha
 std::vector<ClumpTypeId> World::addScaledClumpTypes(const ClumpShape& base, const std::vector<double>& factors,
                                                     MaterialId material) {
   Impl& w = *impl_;
-  w.requireTypesAddable(material);
+  w.requireTypesAddable(material, "addScaledClumpTypes");
   for (std::size_t i = 0; i < factors.size(); ++i)
     if (!(factors[i] > 0) || !std::isfinite(factors[i]))
       throw std::invalid_argument("addScaledClumpTypes: factor " + std::to_string(i) + " is " +
@@ -148,8 +154,11 @@ std::vector<ClumpTypeId> World::addScaledClumpTypes(const ClumpShape& base, cons
   if (factors.empty()) return ids;
   const double density = w.materials.material(material).density;
   const std::optional<Impl::ScaledBase>& last = w.lastScaledBase;
-  if (!last || last->density != density || last->shape.radii != base.radii || last->shape.centres != base.centres)
-    w.lastScaledBase = Impl::ScaledBase{base, density, massPropertiesOf(base, density)};
+  if (!last || last->density != density || last->shape.radii != base.radii || last->shape.centres != base.centres) try {
+      w.lastScaledBase = Impl::ScaledBase{base, density, massPropertiesOf(base, density)};
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("addScaledClumpTypes: base: ") + e.what());
+    }
   const MassProperties& unit = w.lastScaledBase->unit;
   ids.reserve(factors.size());
   for (const double k : factors)

@@ -269,8 +269,9 @@ struct World::Impl {
   int threads() const;
   /// Loops run on several threads: more than one requested and enough spheres to pay for it.
   bool parallel() const { return threads() > 1 && spheres.size() >= def.parallelThreshold; }
-  /// addClumpType's checks: a known material, and the Rayleigh time step not yet fixed.
-  void requireTypesAddable(MaterialId material) const;
+  /// The checks before clump types are added: a known material, and the Rayleigh time step not yet
+  /// fixed. `caller` begins the message.
+  void requireTypesAddable(MaterialId material, const char* caller) const;
   /// Stores one clump type with its mass properties (found by the caller); returns its id.
   ClumpTypeId storeClumpType(const ClumpShape& shape, MaterialId material, const MassProperties& mass);
   void freezeTimeStep();

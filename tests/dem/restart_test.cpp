@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -80,6 +81,34 @@ TEST_CASE("dem restart: a file from another format version is rejected as such, 
   }
   CHECK_THROWS_WITH_AS(dem::World::loadRestart(path), doctest::Contains("format RST2, this build reads RST3 to RST6"),
                        std::runtime_error);
+  std::remove(path.c_str());
+}
+
+TEST_CASE("dem restart: a clump type of an unknown material is rejected with the file, the type and the id") {
+  dem::World world;
+  const dem::MaterialId m = world.addMaterial({});
+  // A radius no other field holds, to find the type's record in the file.
+  const double radius = 1.2345678901e-3;
+  world.addClump(world.addClumpType({{Eigen::Vector3d::Zero()}, {radius}}, m), dem::ClumpInit{});
+  const std::string path = tempPath("repose_dem_restart_bad_material.bin");
+  world.saveRestart(path);
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::size_t at = bytes.find(std::string(reinterpret_cast<const char*>(&radius), sizeof radius));
+  REQUIRE(at != std::string::npos);
+  // Before the radius: its count, the centre and its count, then the type's material id.
+  const std::size_t materialAt = at - 8 - sizeof(Eigen::Vector3d) - 8 - sizeof(dem::MaterialId);
+  dem::MaterialId stored = 99;
+  bytes.copy(reinterpret_cast<char*>(&stored), sizeof stored, materialAt);
+  REQUIRE(stored == m);
+  const dem::MaterialId unknown = 7;
+  bytes.replace(materialAt, sizeof unknown, reinterpret_cast<const char*>(&unknown), sizeof unknown);
+  { std::ofstream(path, std::ios::binary) << bytes; }
+  const std::string expected = path + ": clump type 0: unknown material id 7";
+  CHECK_THROWS_WITH_AS(dem::World::loadRestart(path), doctest::Contains(expected.c_str()), std::runtime_error);
   std::remove(path.c_str());
 }
 

@@ -450,9 +450,19 @@ TEST_CASE("dem world: scaled clump types add none when a factor or the base is b
   }
   dem::ClumpShape broken = base;
   broken.radii[0] = 0;
-  CHECK_THROWS_AS(w.addScaledClumpTypes(broken, {1.0}, m), std::invalid_argument);
-  CHECK_THROWS_WITH_AS(w.addScaledClumpTypes(base, {1.0}, m + 1), doctest::Contains("unknown material id"),
+  CHECK_THROWS_WITH_AS(w.addScaledClumpTypes(broken, {1.0}, m),
+                       doctest::Contains("addScaledClumpTypes: base: computeMassProperties: sphere 0 has radius"),
                        std::invalid_argument);
+  // A single sphere is not integrated; its error has one prefix too.
+  const dem::ClumpShape brokenSphere{{Eigen::Vector3d::Zero()}, {-1e-3}};
+  CHECK_THROWS_WITH_AS(w.addScaledClumpTypes(brokenSphere, {1.0}, m),
+                       doctest::Contains("addScaledClumpTypes: base: sphere 0 has radius"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(w.addClumpType(brokenSphere, m), doctest::Contains("addClumpType: sphere 0 has radius"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(w.addClumpTypes({base, brokenSphere}, m),
+                       doctest::Contains("addClumpTypes: template 1: sphere 0 has radius"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(w.addScaledClumpTypes(base, {1.0}, m + 1),
+                       doctest::Contains("addScaledClumpTypes: unknown material id"), std::invalid_argument);
   CHECK(w.clumpTypeCount() == 0);
   CHECK(w.addScaledClumpTypes(base, {}, m).empty());
 }
