@@ -154,11 +154,13 @@ std::vector<ClumpTypeId> World::addScaledClumpTypes(const ClumpShape& base, cons
   if (factors.empty()) return ids;
   const double density = w.materials.material(material).density;
   const std::optional<Impl::ScaledBase>& last = w.lastScaledBase;
-  if (!last || last->density != density || last->shape.radii != base.radii || last->shape.centres != base.centres) try {
+  if (!last || last->density != density || last->shape.radii != base.radii || last->shape.centres != base.centres) {
+    try {
       w.lastScaledBase = Impl::ScaledBase{base, density, massPropertiesOf(base, density)};
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(std::string("addScaledClumpTypes: base: ") + e.what());
     }
+  }
   const MassProperties& unit = w.lastScaledBase->unit;
   ids.reserve(factors.size());
   for (const double k : factors)

@@ -453,7 +453,7 @@ TEST_CASE("dem world: scaled clump types add none when a factor or the base is b
   CHECK_THROWS_WITH_AS(w.addScaledClumpTypes(broken, {1.0}, m),
                        doctest::Contains("addScaledClumpTypes: base: computeMassProperties: sphere 0 has radius"),
                        std::invalid_argument);
-  // A single sphere is not integrated; its error has one prefix too.
+  // A single sphere is not integrated: its message carries only the caller's prefix.
   const dem::ClumpShape brokenSphere{{Eigen::Vector3d::Zero()}, {-1e-3}};
   CHECK_THROWS_WITH_AS(w.addScaledClumpTypes(brokenSphere, {1.0}, m),
                        doctest::Contains("addScaledClumpTypes: base: sphere 0 has radius"), std::invalid_argument);
