@@ -287,7 +287,6 @@ World World::loadRestart(const std::string& path) {
         !(mass.principalMoments.minCoeff() > 0))
       throw std::runtime_error("restart file " + path + ": clump type " + std::to_string(t) +
                                ": corrupt shape or mass properties");
-    world.impl_->requireTypesAddable(material, "loadRestart");
     world.impl_->storeClumpType(shape, material, mass);
   }
   integratePending();

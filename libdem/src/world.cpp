@@ -55,7 +55,7 @@ void World::setPairProperties(MaterialId a, MaterialId b, const PairDef& pair) {
 namespace {
 
 // A single sphere's exact values; a clump's are integrated (computeMassProperties).
-MassProperties massPropertiesOf(const ClumpShape& shape, double density) {
+MassProperties exactOrIntegrated(const ClumpShape& shape, double density) {
   if (shape.radii.size() != 1 || shape.centres.size() != 1) return computeMassProperties(shape, density);
   const double r = shape.radii[0];
   if (!(r > 0)) throw std::invalid_argument("sphere 0 has radius " + std::to_string(r) + ", must be > 0");
@@ -66,6 +66,15 @@ MassProperties massPropertiesOf(const ClumpShape& shape, double density) {
   m.principalMoments.setConstant(0.4 * m.mass * r * r);
   m.inertia = m.principalMoments.asDiagonal();
   return m;
+}
+
+// exactOrIntegrated, with `context` (the call, and which shape of it) before a bad shape's message.
+MassProperties massPropertiesOf(const ClumpShape& shape, double density, const std::string& context) {
+  try {
+    return exactOrIntegrated(shape, density);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(context + ": " + e.what());
+  }
 }
 
 }  // namespace
@@ -102,13 +111,8 @@ ClumpTypeId World::Impl::storeClumpType(const ClumpShape& shape, MaterialId mate
 ClumpTypeId World::addClumpType(const ClumpShape& shape, MaterialId material) {
   Impl& w = *impl_;
   w.requireTypesAddable(material, "addClumpType");
-  MassProperties mass;
-  try {
-    mass = massPropertiesOf(shape, w.materials.material(material).density);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("addClumpType: ") + e.what());
-  }
-  return w.storeClumpType(shape, material, mass);
+  return w.storeClumpType(shape, material,
+                          massPropertiesOf(shape, w.materials.material(material).density, "addClumpType"));
 }
 
 std::vector<ClumpTypeId> World::addClumpTypes(const std::vector<ClumpShape>& shapes, MaterialId material) {
@@ -123,19 +127,14 @@ std::vector<ClumpTypeId> World::addClumpTypes(const std::vector<ClumpShape>& sha
 #pragma omp parallel for schedule(dynamic) num_threads(w.threads()) if (count > 1)
   for (std::ptrdiff_t i = 0; i < count; ++i) {
     try {
-      mass[static_cast<std::size_t>(i)] = massPropertiesOf(shapes[static_cast<std::size_t>(i)], density);
+      mass[static_cast<std::size_t>(i)] = massPropertiesOf(shapes[static_cast<std::size_t>(i)], density,
+                                                           "addClumpTypes: template " + std::to_string(i));
     } catch (...) {
       failed[static_cast<std::size_t>(i)] = std::current_exception();
     }
   }
-  for (std::size_t i = 0; i < failed.size(); ++i) {
-    if (!failed[i]) continue;
-    try {
-      std::rethrow_exception(failed[i]);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("addClumpTypes: template " + std::to_string(i) + ": " + e.what());
-    }
-  }
+  for (const std::exception_ptr& f : failed)
+    if (f) std::rethrow_exception(f);
   std::vector<ClumpTypeId> ids;
   ids.reserve(shapes.size());
   for (std::size_t i = 0; i < shapes.size(); ++i) ids.push_back(w.storeClumpType(shapes[i], material, mass[i]));
@@ -154,13 +153,8 @@ std::vector<ClumpTypeId> World::addScaledClumpTypes(const ClumpShape& base, cons
   if (factors.empty()) return ids;
   const double density = w.materials.material(material).density;
   const std::optional<Impl::ScaledBase>& last = w.lastScaledBase;
-  if (!last || last->density != density || last->shape.radii != base.radii || last->shape.centres != base.centres) {
-    try {
-      w.lastScaledBase = Impl::ScaledBase{base, density, massPropertiesOf(base, density)};
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string("addScaledClumpTypes: base: ") + e.what());
-    }
-  }
+  if (!last || last->density != density || last->shape.radii != base.radii || last->shape.centres != base.centres)
+    w.lastScaledBase = Impl::ScaledBase{base, density, massPropertiesOf(base, density, "addScaledClumpTypes: base")};
   const MassProperties& unit = w.lastScaledBase->unit;
   ids.reserve(factors.size());
   for (const double k : factors)
