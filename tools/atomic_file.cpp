@@ -1,9 +1,9 @@
 #include "atomic_file.h"
 
+#include <unistd.h>
 #include <fstream>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 
 namespace repose::cli {
 
@@ -12,6 +12,8 @@ void writeFileAtomically(const std::filesystem::path& target, std::string_view c
   std::error_code ec;
   std::filesystem::create_directories(parent, ec);
   if (ec) throw std::runtime_error(parent.string() + ": cannot create directory: " + ec.message());
+  if (std::filesystem::is_directory(target, ec))
+    throw std::runtime_error(target.string() + ": is a directory; give a file name");
   auto tmp = target;
   tmp += ".tmp-" + std::to_string(::getpid());
   {
@@ -27,8 +29,9 @@ void writeFileAtomically(const std::filesystem::path& target, std::string_view c
   }
   std::filesystem::rename(tmp, target, ec);
   if (ec) {
+    const std::string why = ec.message();  // before remove() overwrites ec ("Success")
     std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(target.string() + ": cannot replace: " + ec.message());
+    throw std::runtime_error(target.string() + ": cannot replace: " + why);
   }
 }
 

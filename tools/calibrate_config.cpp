@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "calibrate_checks.h"
 #include "heap_config.h"
 #include "json_config.h"
 #include "photo_target.h"
@@ -150,22 +151,14 @@ CalibrateConfig loadCalibrateConfig(const fs::path& file) {
   if (!c.simulation.contains(json::json_pointer(c.seedKey)))
     bad(file, "/seed_key", "'" + c.seedKey + "' is not a heap-config key");
   c.baseSeed = j["base_seed"].get<unsigned>();
-  if (j["verification"]["repeats"].get<int>() < 2) bad(file, "/verification/repeats", "must be >= 2");
+  checkCalibrateConfig(c, file);
   // Replicate fills of the design points use seeds base_seed, base_seed + 1, …
   unsigned replicates = 1;
-  for (const char* stage : {"screening", "ascent", "surface"}) {
-    const json& r = j[stage]["replicates"];
-    if (!r.is_number_integer() || r.get<int>() < 1)
-      bad(file, std::string("/") + stage + "/replicates", "must be an integer >= 1, got " + r.dump());
-    replicates = std::max(replicates, r.get<unsigned>());
-  }
-  const json& rounds = j["verification"]["rounds"];
-  if (!rounds.is_number_integer() || rounds.get<int>() < 1)
-    bad(file, "/verification/rounds", "must be an integer >= 1, got " + rounds.dump());
-  if (!j["verification"]["tolerance_pct"].is_number() || !(j["verification"]["tolerance_pct"].get<double>() > 0))
-    bad(file, "/verification/tolerance_pct", "must be a number > 0");
+  for (const char* stage : {"screening", "ascent", "surface"})
+    replicates = std::max(replicates, j[stage]["replicates"].get<unsigned>());
   const unsigned firstVerification = j["verification"]["first_seed"].get<unsigned>();
-  const unsigned verificationSeeds = rounds.get<unsigned>() * j["verification"]["repeats"].get<unsigned>();
+  const unsigned verificationSeeds =
+      j["verification"]["rounds"].get<unsigned>() * j["verification"]["repeats"].get<unsigned>();
   if (!j["verification"]["skip"].get<bool>() && firstVerification < c.baseSeed + replicates &&
       firstVerification + verificationSeeds > c.baseSeed)
     bad(file, "/verification/first_seed",

@@ -89,6 +89,14 @@ std::string equation(const json& coefficients) {
   return e;
 }
 
+// A text column of a data block: double-quoted, and data only (gnuplot expands nothing inside
+// a data block), so only a line break, which would end the row, or a quote needs replacing.
+std::string dataLabel(std::string text) {
+  for (char& c : text)
+    if (c == '"' || c == '\n' || c == '\r') c = c == '"' ? '\'' : ' ';
+  return '"' + text + '"';
+}
+
 // One gnuplot data block: lines of whitespace-separated values.
 std::string dataBlock(const std::string& name, const std::vector<std::vector<double>>& rows) {
   std::ostringstream s;
@@ -129,8 +137,8 @@ Section screeningSection(const json& s, const fs::path& plots, json& report) {
   std::ostringstream d;
   d << "$effects << EOD\n";
   for (std::size_t i = 0; i < bars.size(); ++i)
-    d << i << ' ' << std::abs(bars[i].first) << " \"" << bars[i].second << (bars[i].first < 0 ? " (−)" : " (+)")
-      << "\"\n";
+    d << i << ' ' << std::abs(bars[i].first) << ' ' << dataLabel(bars[i].second + (bars[i].first < 0 ? " (−)" : " (+)"))
+      << '\n';
   d << "EOD\n";
   plot(sec, "Pareto chart of the standardized effects (|effect|, sign in brackets)",
        d.str() +
@@ -211,9 +219,9 @@ Section surfaceSection(const json& s, double target, const fs::path& plots, json
     }
     const std::vector<std::vector<double>> pick{{s["chosen"][0].get<double>(), s["predicted_deg"].get<double>()}};
     plot(sec, "Fitted response with the target and the chosen point",
-         dataBlock("fit", fitted) + dataBlock("runs", runs) + dataBlock("chosen", pick) + "set xlabel '" +
-             factors[0].get<std::string>() +
-             "'\nset ylabel 'repose angle [deg]'\nset grid\nset key top left\n"
+         dataBlock("fit", fitted) + dataBlock("runs", runs) + dataBlock("chosen", pick) + "set xlabel " +
+             gnuplotQuote(factors[0].get<std::string>()) +
+             "\nset ylabel 'repose angle [deg]'\nset grid\nset key top left\n"
              "plot $fit using 1:2 with lines lw 2 title 'quadratic fit', $runs using 1:2 with points pt 6 ps 1.5 "
              "title 'design runs', " +
              tl +
@@ -243,7 +251,7 @@ Section surfaceSection(const json& s, double target, const fs::path& plots, json
         v = a;
       else if (t == fb)
         v = b;
-      else if (t == fa + fb)
+      else if (t == fa + fb || t == fa + "*" + fb)  // compact names for one-letter factors (terms.h)
         v = a * b;
       else if (t == fa + "^2")
         v = a * a;
@@ -267,9 +275,9 @@ Section surfaceSection(const json& s, double target, const fs::path& plots, json
   for (const auto& r : s["design"]["runs"]) design.push_back({r["x"][0].get<double>(), r["x"][1].get<double>()});
   const std::vector<std::vector<double>> pick{{s["chosen"][0].get<double>(), s["chosen"][1].get<double>()}};
   std::string script = dataBlock("curve", curve) + dataBlock("design", design) + dataBlock("chosen", pick) +
-                       "set xlabel '" + factors[0].get<std::string>() + "'\nset ylabel '" +
-                       factors[1].get<std::string>() +
-                       "'\nset key outside bottom center horizontal\n"
+                       "set xlabel " + gnuplotQuote(factors[0].get<std::string>()) + "\nset ylabel " +
+                       gnuplotQuote(factors[1].get<std::string>()) +
+                       "\nset key outside bottom center horizontal\n"
                        "set cblabel 'predicted angle [deg]'\nset palette rgbformulae 33,13,10\n";
   if (!grid.empty()) {
     script += dataBlock("grid", grid) + "set xrange [" + std::to_string(lo[0]) + ":" + std::to_string(hi[0]) +

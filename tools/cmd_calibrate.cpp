@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -17,6 +18,7 @@
 #include "doe_json.h"
 #include "errors.h"
 #include "executor.h"
+#include "interrupt.h"
 #include "run_store.h"
 
 namespace repose::cli {
@@ -107,6 +109,15 @@ class Calibration {
         std::fprintf(stderr, "%s: %zu of %zu runs to do (%s, %d at a time)\n", stage.c_str(), pending.size(),
                      hashes.size(), exec_.kind.c_str(), exec_.jobs);
       executeRuns(manifest, pending, exec_);
+      if (InterruptGuard::flag().load()) {
+        std::size_t done = 0;
+        for (const auto& h : hashes) done += store_.isDone(h) ? 1 : 0;
+        throw std::runtime_error(std::string("interrupted by ") +
+                                 (InterruptGuard::signal() == SIGTERM ? "SIGTERM" : "SIGINT") + " in stage " + stage +
+                                 " (" + std::to_string(done) + " of " + std::to_string(hashes.size()) +
+                                 " runs finished, the others kept at their last finished stage); rerun the same "
+                                 "command to continue");
+      }
     }
     std::vector<std::optional<double>> y;
     json failures = json::array();
@@ -393,6 +404,9 @@ class Calibration {
 void runCalibrate(const CalibrateOptions& o) {
   const auto config = loadCalibrateConfig(o.config);
   fs::create_directories(o.workdir);
+  // SIGINT/SIGTERM (a terminal, `timeout`, a scheduler) stop the runs at a checkpoint and wait
+  // for them; a rerun goes on from there. Installed even when started with SIGINT ignored.
+  const InterruptGuard interrupts;
   Calibration calibration(config, o);
   try {
     const json report = calibration.run();

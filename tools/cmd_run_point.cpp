@@ -2,6 +2,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <filesystem>
 #include <iostream>
 
@@ -12,6 +13,7 @@
 #include "errors.h"
 #include "heap_config.h"
 #include "heap_test.h"
+#include "interrupt.h"
 #include "run_store.h"
 
 namespace repose::cli {
@@ -33,8 +35,10 @@ class RunLock {
  public:
   explicit RunLock(const fs::path& file) : fd_(::open(file.c_str(), O_RDWR | O_CREAT, 0644)) {
     if (fd_ < 0) throw std::runtime_error("cannot open " + file.string());
-    if (::flock(fd_, LOCK_EX) != 0) {
+    while (::flock(fd_, LOCK_EX) != 0) {
+      if (errno == EINTR && !InterruptGuard::flag().load()) continue;
       ::close(fd_);
+      if (errno == EINTR) throw HeapInterrupted("interrupted while waiting for the lock " + file.string());
       throw std::runtime_error("cannot lock " + file.string());
     }
   }
@@ -49,6 +53,7 @@ class RunLock {
 };
 
 void runPoint(const RunPointOptions& o) {
+  const InterruptGuard interrupts;  // SIGINT/SIGTERM end the stage at a checkpoint, not the process
   const Manifest m = readManifest(o.manifest);
   if (o.index < 0 || o.index >= static_cast<int>(m.hashes.size()))
     throw UsageError("index " + std::to_string(o.index) + " is outside " + o.manifest + " (" +
@@ -74,9 +79,12 @@ void runPoint(const RunPointOptions& o) {
     HeapRunControl control;
     control.outDir = dir;
     control.threads = o.threads;
+    control.interrupted = &InterruptGuard::flag();
     // A run killed part-way left its finished stages behind: go on from there.
     control.resume = fs::exists(dir / "progress.json");
     runHeapTest(config, control);
+  } catch (const HeapInterrupted&) {
+    throw;  // not a failure: the next run-point of this run goes on after its last finished stage
   } catch (const std::exception& e) {
     writeFileAtomically(dir / "failed.json", nlohmann::json{{"error", e.what()}}.dump(2) + "\n");
     throw;

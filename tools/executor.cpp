@@ -1,15 +1,21 @@
 #include "executor.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdio>
+#include <cerrno>
 #include <map>
+#include <regex>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 #include "atomic_file.h"
+#include "interrupt.h"
+#include "process.h"
 #include "run_store.h"
 
 extern char** environ;
@@ -27,24 +33,39 @@ fs::path reposeExecutable(const ExecutorOptions& o) {
   return p;
 }
 
+// The run starts with SIGINT and SIGTERM at their defaults and unblocked, whatever this process
+// inherited, so that its own handlers (a checkpoint, then exit) are what an interrupt meets.
 pid_t spawnRunPoint(const fs::path& exe, const fs::path& manifest, int index, const fs::path& log, int threads) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t defaults, none;
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGINT);
+  sigaddset(&defaults, SIGTERM);
+  sigemptyset(&none);
+  posix_spawnattr_setsigdefault(&attr, &defaults);
+  posix_spawnattr_setsigmask(&attr, &none);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
   const std::string indexText = std::to_string(index), threadsText = std::to_string(threads);
   std::vector<std::string> args{exe.string(), "run-point", manifest.string(), indexText, "--threads", threadsText};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, exe.c_str(), &actions, &attr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
   if (rc != 0) throw std::runtime_error("cannot start " + exe.string() + " run-point: error " + std::to_string(rc));
   return pid;
 }
 
+// Once an interrupt arrives no run is started; those running were sent the signal (they save
+// their stage and exit) and are waited for, so that nothing is left running or half-written.
 std::vector<int> executeLocal(const fs::path& manifest, const std::vector<int>& indices, const ExecutorOptions& o) {
   const auto exe = reposeExecutable(o);
   const auto m = readManifest(manifest);
@@ -54,17 +75,22 @@ std::vector<int> executeLocal(const fs::path& manifest, const std::vector<int>& 
   auto reapOne = [&] {
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0 && errno == EINTR) return;
     if (pid <= 0) throw std::runtime_error("waiting for run-point processes failed");
     const auto it = running.find(pid);
     if (it == running.end()) return;
+    stopForwardingTo(pid);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) failed.push_back(it->second);
     running.erase(it);
   };
   for (const int i : indices) {
     while (static_cast<int>(running.size()) >= std::max(1, o.jobs)) reapOne();
+    if (InterruptGuard::flag().load()) break;
     const auto dir = store.runDir(m.hashes.at(static_cast<std::size_t>(i)));
     fs::create_directories(dir);
-    running.emplace(spawnRunPoint(exe, manifest, i, dir / "log.txt", o.threadsPerRun), i);
+    const pid_t pid = spawnRunPoint(exe, manifest, i, dir / "log.txt", o.threadsPerRun);
+    running.emplace(pid, i);
+    forwardInterruptsTo(pid);
   }
   while (!running.empty()) reapOne();
   return failed;
@@ -76,7 +102,11 @@ std::string shellQuote(const std::string& s) {
   return q + "'";
 }
 
+// The options go on sbatch's command line, not into #SBATCH lines of the script, so that no
+// value (a path with a line break, a partition) can add a line to what the node runs; the
+// script holds one exec line whose paths are shell-quoted.
 std::vector<int> executeSlurm(const fs::path& manifest, const std::vector<int>& indices, const ExecutorOptions& o) {
+  requireSlurmPartition(o.slurmPartition, "slurm partition");
   const auto exe = reposeExecutable(o);
   const auto m = readManifest(manifest);
   const RunStore store(m.workdir);
@@ -86,34 +116,49 @@ std::vector<int> executeSlurm(const fs::path& manifest, const std::vector<int>& 
     array += std::to_string(i);
   }
   const auto script = m.workdir / "slurm" / (m.stage + ".sbatch");
-  std::string text = "#!/bin/bash\n#SBATCH --job-name=repose-" + m.stage + "\n#SBATCH --array=" + array +
-                     "\n#SBATCH --cpus-per-task=" + std::to_string(o.threadsPerRun) + "\n#SBATCH --output=" +
-                     (m.workdir / "slurm" / (m.stage + "_%a.log")).string() + "\n";
-  if (!o.slurmPartition.empty()) text += "#SBATCH --partition=" + o.slurmPartition + "\n";
-  text += "exec " + shellQuote(exe.string()) + " run-point " + shellQuote(manifest.string()) +
-          " \"$SLURM_ARRAY_TASK_ID\" --threads " + std::to_string(o.threadsPerRun) + "\n";
-  writeFileAtomically(script, text);
-  // --wait blocks until every task has ended; the result files say which ones finished.
-  const std::string cmd = "sbatch --parsable --wait " + shellQuote(script.string()) + " 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) throw std::runtime_error("cannot run sbatch");
-  std::string output;
-  char buf[256];
-  while (std::fgets(buf, sizeof buf, pipe)) output += buf;
-  const int status = ::pclose(pipe);
-  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) == 127)
+  const std::string threads = std::to_string(o.threadsPerRun);
+  writeFileAtomically(script,
+                      "#!/bin/bash\n# submitted by repose calibrate; the sbatch options are on its command line\n"
+                      "exec " +
+                          shellQuote(exe.string()) + " run-point " + shellQuote(manifest.string()) +
+                          " \"$SLURM_ARRAY_TASK_ID\" --threads " + threads + "\n");
+  std::vector<std::string> argv{"sbatch",
+                                "--parsable",
+                                "--wait",  // blocks until every task has ended; the result files say which finished
+                                "--job-name=repose-" + m.stage,
+                                "--array=" + array,
+                                "--cpus-per-task=" + threads,
+                                "--output=" + (m.workdir / "slurm" / (m.stage + "_%a.log")).string()};
+  if (!o.slurmPartition.empty()) argv.push_back("--partition=" + o.slurmPartition);
+  argv.push_back(script.string());
+  ProcessOptions watch;
+  // An interrupt cancels the job array: Slurm sends its tasks SIGTERM, they save their stage.
+  watch.onOutput = [](const std::string& output, bool interrupted) {
+    const auto id = output.substr(0, output.find_first_of(";\n"));
+    if (interrupted && !id.empty() && id.find_first_not_of("0123456789") == std::string::npos)
+      runProcess({"scancel", id});
+  };
+  auto run = runProcess(argv, watch);
+  if (!run.started || run.exitCode == 127)
     throw std::runtime_error("sbatch is not available (install Slurm or use --executor local)");
   std::vector<int> failed;
   for (const int i : indices)
     if (!store.isDone(m.hashes.at(static_cast<std::size_t>(i)))) failed.push_back(i);
-  if (failed.size() == indices.size() && WEXITSTATUS(status) != 0) {
-    while (!output.empty() && (output.back() == '\n' || output.back() == '\r')) output.pop_back();
-    throw std::runtime_error("Slurm job array for stage " + m.stage + " failed: " + output);
+  if (failed.size() == indices.size() && run.exitCode != 0 && !InterruptGuard::flag().load()) {
+    while (!run.output.empty() && (run.output.back() == '\n' || run.output.back() == '\r')) run.output.pop_back();
+    throw std::runtime_error("Slurm job array for stage " + m.stage + " failed: " + run.output);
   }
   return failed;
 }
 
 }  // namespace
+
+void requireSlurmPartition(const std::string& partition, const std::string& what) {
+  static const std::regex allowed("[A-Za-z0-9_.,-]*");
+  if (!std::regex_match(partition, allowed))
+    throw std::runtime_error(what + " " + nlohmann::json(partition).dump() +
+                             ": only letters, digits and _ . , - are allowed (a comma separates partitions)");
+}
 
 std::vector<int> executeRuns(const fs::path& manifest, const std::vector<int>& indices, const ExecutorOptions& o) {
   if (indices.empty()) return {};

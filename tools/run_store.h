@@ -39,7 +39,11 @@ class RunStore {
   std::filesystem::path workdir_;
 };
 
-/// Reads a manifest: its workdir and the run hashes in order. Errors name the file.
+/// True for what contentHash returns: 16 lower-case hex digits.
+bool isContentHash(const std::string& text);
+
+/// Reads a manifest: its workdir and the run hashes in order. Errors name the file; a run id
+/// that is not a content hash, or a stage that is not a plain name, is refused.
 struct Manifest {
   std::filesystem::path workdir;
   std::string stage;

@@ -17,68 +17,11 @@
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
+#include "calibrate_fixture.h"
 #include "run_command.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-namespace {
-
-fs::path freshDir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("repose-calib-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-// One viewing plane for the geometric angle: quarter wedges of a heap this small can hold too few
-// profile points for a slope (tests/cli/simulate_test.cpp, tinyConfig).
-const json kTinySimulation = json::parse(R"({
-  "name": "tiny", "seed": {"spheres": 5}, "fill": {"count": 150}, "measure": {"azimuth_slices": 1},
-  "stages": {"settle": {"min_time_s": 0.02, "max_time_s": 0.15},
-             "heap_settle": {"min_time_s": 0.02, "max_time_s": 0.2}},
-  "output": {"render": false}, "solver": {"threads": 1}})");
-
-// A calibration of the seed-seed static friction alone that runs only the ascent (3 steps) and a
-// verification of 2 repeats at a given point: 5 runs.
-json tinyCalibration() {
-  return {
-      {"simulation", kTinySimulation},
-      {"target", {{"mean_deg", 20.0}, {"sd_deg", 1.5}, {"n", 5}}},
-      {"factors", json::array({{{"name", "A"}, {"key", "/seed_seed/static_friction"}, {"low", 0.3}, {"high", 0.5}}})},
-      {"screening", {{"skip", true}, {"significant", {"A"}}}},
-      {"ascent", {{"steps", 2}}},
-      {"surface", {{"skip", true}}},
-      {"verification", {{"repeats", 2}, {"point", {{"A", 0.4}}}}},
-      {"executor", {{"jobs", 2}}}};
-}
-
-fs::path writeConfig(const fs::path& dir, const json& config) {
-  const auto file = dir / "calibrate.json";
-  std::ofstream(file) << config.dump(2);
-  return file;
-}
-
-// Writes `config` into `dir` and runs `repose calibrate` on it in `workdir`, with `flags`.
-CommandResult calibrate(const fs::path& dir, const json& config, const fs::path& workdir,
-                        const std::string& flags = "") {
-  return runRepose("calibrate '" + writeConfig(dir, config).string() + "' --workdir '" + workdir.string() + "'" +
-                   flags);
-}
-
-std::map<std::string, fs::file_time_type> finishedRuns(const fs::path& workdir) {
-  std::map<std::string, fs::file_time_type> done;
-  if (!fs::exists(workdir / "runs")) return done;
-  for (const auto& e : fs::directory_iterator(workdir / "runs")) {
-    const auto r = e.path() / "result.json";
-    if (!fs::exists(r)) continue;
-    std::ifstream in(r);
-    if (json::parse(in, nullptr, false).value("complete", false)) done[e.path().filename()] = fs::last_write_time(r);
-  }
-  return done;
-}
-
-}  // namespace
 
 TEST_CASE("calibrate: --plan writes the next stage's manifest, run-point runs one point once") {
   const auto dir = freshDir("plan");
@@ -258,7 +201,7 @@ TEST_CASE("calibrate: bad replicates, or verification seeds among the design see
   c["surface"]["replicates"] = 0;
   auto r = calibrate(dir, c, dir / "w");
   CHECK(r.exitCode == 1);
-  CHECK(r.err.find("/surface/replicates: must be an integer >= 1, got 0") != std::string::npos);
+  CHECK(r.err.find("/surface/replicates: must be a whole number from 1 to 100, got 0") != std::string::npos);
   c = tinyCalibration();
   c["ascent"]["replicates"] = 3;
   c["verification"]["first_seed"] = 2;
@@ -386,5 +329,64 @@ TEST_CASE("calibrate: the surface grid reuses the ascent's runs even where centr
   // The grid's three levels are the best step and its neighbours (or, at an end, the three end steps).
   for (const auto& h : surface) CHECK(std::find(ascent.begin(), ascent.end(), h) != ascent.end());
   CHECK(finishedRuns(workdir).size() == 6);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("run-point: a manifest's run ids cannot send its files outside the workdir") {
+  const auto dir = freshDir("traversal");
+  const auto work = dir / "deep" / "er" / "work";
+  fs::create_directories(work / "manifests");
+  const auto manifest = work / "manifests" / "screening.json";
+  std::ofstream(manifest) << json{{"workdir", work.string()}, {"stage", "screening"}, {"runs", {"../../../../x"}}};
+  const auto r = runRepose("run-point '" + manifest.string() + "' 0 --threads 1");
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.find("/runs/0 \"../../../../x\" is not a run id") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "x"));
+  CHECK_FALSE(fs::exists(work / "runs"));
+  fs::remove_all(dir);
+}
+
+// A stand-in sbatch first on PATH: it records its arguments, then runs each array task's script
+// as Slurm would, one after the other, with SLURM_ARRAY_TASK_ID set.
+TEST_CASE("calibrate: the Slurm executor passes its options as arguments, and the script runs nothing else") {
+  const auto dir = freshDir("slurm-stub");
+  const auto bin = dir / "bin";
+  fs::create_directories(bin);
+  std::ofstream(bin / "sbatch")
+      << "#!/bin/sh\n"
+         "for a in \"$@\"; do printf '%s\\n' \"$a\"; done > \"$(dirname \"$0\")/args\"\n"
+         "for last in \"$@\"; do :; done\n"
+         "array=$(printf '%s\\n' \"$@\" | sed -n 's/^--array=//p')\n"
+         "echo 4242\n"
+         "for i in $(echo \"$array\" | tr , ' '); do SLURM_ARRAY_TASK_ID=$i sh \"$last\" || exit 1; "
+         "done\n";
+  fs::permissions(bin / "sbatch", fs::perms::owner_all);
+  auto c = tinyCalibration();
+  c["surface"] = {{"skip", true}, {"ranges", {{"A", {0.3, 0.5}}}}};  // ranges given: no ascent
+  c["executor"]["slurm_partition"] = "debug";
+  const auto config = writeConfig(dir, c);
+  const auto work = dir / "w'$(touch PWNED_by_workdir)' x";
+  std::string quotedWork = "'";
+  for (const char ch : work.string()) quotedWork += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  quotedWork += "'";
+  const std::string cmd = "cd '" + dir.string() + "' && PATH='" + bin.string() + "':\"$PATH\" '" + REPOSE_EXE +
+                          "' calibrate '" + config.string() + "' --workdir " + quotedWork +
+                          " --executor slurm > out.txt 2> err.txt";
+  REQUIRE_MESSAGE(std::system(cmd.c_str()) == 0, readWhole(dir / "err.txt"));
+  CHECK(finishedRuns(work).size() == 2);
+  const std::string args = readWhole(bin / "args");
+  CHECK(args.find("\n--partition=debug\n") != std::string::npos);
+  CHECK(args.find("\n--output=" + (work / "slurm" / "verification_%a.log").string() + "\n") != std::string::npos);
+  // The script: the interpreter line, a comment, and one exec line.
+  std::ifstream script(work / "slurm" / "verification.sbatch");
+  std::string line;
+  int lines = 0;
+  while (std::getline(script, line)) {
+    ++lines;
+    if (lines > 2) CHECK(line.rfind("exec ", 0) == 0);
+  }
+  CHECK(lines == 3);
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    CHECK_MESSAGE(e.path().filename().string().rfind("PWNED", 0) != 0, e.path());
   fs::remove_all(dir);
 }

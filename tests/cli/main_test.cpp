@@ -1,3 +1,7 @@
+#include <unistd.h>
+
+#include <filesystem>
+
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
@@ -13,6 +17,32 @@ TEST_CASE("repose --help lists the subcommands") {
   const auto r = runRepose("--help");
   CHECK(r.exitCode == 0);
   CHECK(r.out.find("timestep") != std::string::npos);
+}
+
+TEST_CASE("repose help lists the subcommands; a word that names no command says so") {
+  const auto help = runRepose("help");
+  CHECK(help.exitCode == 0);
+  CHECK(help.out.find("calibrate") != std::string::npos);
+  const auto r = runRepose("nosuchcmd --json");
+  CHECK(r.exitCode == 2);
+  CHECK(r.err == "repose: error: unknown command 'nosuchcmd' (run 'repose --help' for the list)\n");
+}
+
+TEST_CASE("an output path that is a folder is named, with no errno text") {
+  const auto dir = std::filesystem::temp_directory_path() / ("repose-outdir-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto r = runRepose("design ccd -k 2 -o '" + dir.string() + "'");
+  CHECK(r.exitCode == 1);
+  CHECK(r.err == "repose: error: " + dir.string() + ": is a directory; give a file name\n");
+  CHECK(r.err.find("Success") == std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a file-system error names its path first, without the library's prefix") {
+  const auto r = runRepose("simulate '" + std::string(REPOSE_SOURCE_DIR) +
+                           "/samples/quick.json' --out /proc/repose-cannot-create --threads 1");
+  CHECK(r.exitCode == 1);
+  CHECK(r.err == "repose: error: /proc/repose-cannot-create: cannot create directories: No such file or directory\n");
 }
 
 TEST_CASE("usage errors exit 2 with one line on stderr") {

@@ -28,13 +28,9 @@ TEST_CASE("run store: points, results and manifests live in the workdir") {
   CHECK(store.point(h) == p);
   CHECK_FALSE(store.isDone(h));
   CHECK_FALSE(store.result(h).has_value());
-  {
-    std::ofstream(store.runDir(h) / "result.json") << R"({"complete":false})";
-  }
+  { std::ofstream(store.runDir(h) / "result.json") << R"({"complete":false})"; }
   CHECK_FALSE(store.isDone(h));
-  {
-    std::ofstream(store.runDir(h) / "result.json") << R"({"complete":true,"geometric":{"mean_deg":21.5}})";
-  }
+  { std::ofstream(store.runDir(h) / "result.json") << R"({"complete":true,"geometric":{"mean_deg":21.5}})"; }
   CHECK(store.isDone(h));
   CHECK(store.result(h)->at("geometric").at("mean_deg") == 21.5);
   const auto m = store.writeManifest("screening", {h});
@@ -42,5 +38,25 @@ TEST_CASE("run store: points, results and manifests live in the workdir") {
   CHECK(read.stage == "screening");
   CHECK(read.hashes == std::vector<std::string>{h});
   CHECK(read.workdir == store.workdir());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("run store: a manifest's run ids and stage are names under the workdir, never paths") {
+  const auto dir = fs::temp_directory_path() / ("repose-manifest-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto file = dir / "m.json";
+  auto write = [&](const json& m) { std::ofstream(file) << m.dump(); };
+  const std::string work = (dir / "w").string();
+  write({{"workdir", work}, {"stage", "screening"}, {"runs", {"0123456789abcdef", "../../../../x"}}});
+  CHECK_THROWS_WITH(repose::cli::readManifest(file),
+                    doctest::Contains("/runs/1 \"../../../../x\" is not a run id (16 hex digits)"));
+  write({{"workdir", work}, {"stage", "screening"}, {"runs", {"0123456789ABCDEF"}}});
+  CHECK_THROWS_WITH(repose::cli::readManifest(file), doctest::Contains("/runs/0"));
+  write({{"workdir", work}, {"stage", "../x"}, {"runs", json::array()}});
+  CHECK_THROWS_WITH(repose::cli::readManifest(file), doctest::Contains("/stage \"../x\" is not a stage name"));
+  write({{"workdir", "relative/w"}, {"stage", "screening"}, {"runs", json::array()}});
+  CHECK_THROWS_WITH(repose::cli::readManifest(file), doctest::Contains("/workdir must be an absolute path"));
+  CHECK(repose::cli::isContentHash(repose::cli::contentHash(json::object())));
   fs::remove_all(dir);
 }

@@ -1,0 +1,343 @@
+#include "calibrate_checks.h"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <regex>
+#include <set>
+#include <stdexcept>
+
+#include "calibration_stages.h"
+#include "executor.h"
+#include "heap_config.h"
+
+namespace repose::cli {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+// Bounds that keep a calibration to what a machine can run: far above any sensible plan,
+// low enough that a typo (a million repeats) is caught rather than queued.
+constexpr int kMaxReplicates = 100, kMaxCentrePoints = 100, kMaxSteps = 100, kMaxRepeats = 1000, kMaxRounds = 20;
+constexpr int kMaxJobs = 4096, kMaxThreads = 1024;
+constexpr long long kMaxSeed = 2'147'483'647;
+// The box's corners are checked up to this many factors (2^10 heap configs, well under a second).
+constexpr std::size_t kMaxCornerFactors = 10;
+
+std::string shortNumber(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+
+class Checker {
+ public:
+  Checker(const CalibrateConfig& c, const fs::path& file) : c_(c), file_(file) {}
+
+  [[noreturn]] void bad(const std::string& pointer, const std::string& what) const {
+    throw std::runtime_error(file_.string() + ": " + pointer + ": " + what);
+  }
+
+  const json& at(const std::string& pointer) const { return c_.json.at(json::json_pointer(pointer)); }
+
+  long long integer(const std::string& pointer, long long lo, long long hi) const {
+    const json& v = at(pointer);
+    if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
+      bad(pointer,
+          "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + v.dump());
+    return v.get<long long>();
+  }
+
+  double number(const std::string& pointer, const json& v) const {
+    if (!v.is_number() || !std::isfinite(v.get<double>())) bad(pointer, "must be a finite number, got " + v.dump());
+    return v.get<double>();
+  }
+
+  void openInterval(const std::string& pointer, double lo, double hi) const {
+    const double x = number(pointer, at(pointer));
+    if (!(x > lo && x < hi))
+      bad(pointer,
+          "must lie strictly between " + shortNumber(lo) + " and " + shortNumber(hi) + ", got " + at(pointer).dump());
+  }
+
+  void oneOf(const std::string& pointer, std::initializer_list<const char*> allowed) const {
+    std::string list;
+    for (const char* a : allowed) {
+      if (at(pointer) == a) return;
+      list += (list.empty() ? "\"" : ", \"") + std::string(a) + "\"";
+    }
+    bad(pointer, "must be one of " + list + ", got " + at(pointer).dump());
+  }
+
+  std::size_t factorIndex(const std::string& pointer, const json& name) const {
+    if (name.is_string())
+      for (std::size_t i = 0; i < c_.factors.size(); ++i)
+        if (c_.factors[i].factor.name == name.get<std::string>()) return i;
+    bad(pointer, name.dump() + " names no factor");
+  }
+
+  // A set of factor names (screening/significant): an array of distinct known names.
+  std::vector<std::size_t> factorList(const std::string& pointer) const {
+    const json& list = at(pointer);
+    if (!list.is_array() || list.empty()) bad(pointer, "must be a non-empty array of factor names");
+    std::vector<std::size_t> indices;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const auto k = factorIndex(pointer + "/" + std::to_string(i), list[i]);
+      if (std::find(indices.begin(), indices.end(), k) != indices.end())
+        bad(pointer + "/" + std::to_string(i), list[i].dump() + " is listed twice");
+      indices.push_back(k);
+    }
+    return indices;
+  }
+
+  // A heap config through the heap config's own checks; `where` says which point it is.
+  void simulateConfig(json config, unsigned seed, const std::string& pointer, const std::string& where) const {
+    config[json::json_pointer(c_.seedKey)] = seed;
+    try {
+      parseHeapConfig(config, "simulation", fs::path());
+    } catch (const std::exception& e) {
+      std::string why = e.what();
+      if (why.rfind("simulation: ", 0) == 0) why.erase(0, 12);
+      bad(pointer, where + " is not a valid simulation: " + why);
+    }
+  }
+
+  // A point of the designs: every factor at its value.
+  void simulate(const std::vector<double>& values, unsigned seed, const std::string& pointer,
+                const std::string& where) const {
+    simulateConfig(pointConfig(c_, values, seed), seed, pointer, where);
+  }
+
+  // The base simulation with one factor's key at `value`.
+  json withOne(std::size_t factor, const json& value) const {
+    json config = c_.simulation;
+    config[json::json_pointer(c_.factors[factor].key)] = value;
+    config[json::json_pointer(c_.seedKey)] = c_.baseSeed;
+    return config;
+  }
+
+  bool valid(const json& config) const {
+    try {
+      parseHeapConfig(config, "simulation", fs::path());
+      return true;
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+
+  std::vector<double> centres() const {
+    std::vector<double> v;
+    for (const auto& f : c_.factors) v.push_back(f.factor.centre());
+    return v;
+  }
+
+  std::string describe(const std::vector<double>& values) const {
+    std::string s;
+    for (std::size_t i = 0; i < values.size(); ++i)
+      s += (s.empty() ? "" : ", ") + c_.factors[i].factor.name + " = " + json(values[i]).dump();
+    return s;
+  }
+
+  void factors() const {
+    std::set<std::string> names, keys;
+    for (std::size_t i = 0; i < c_.factors.size(); ++i) {
+      const auto& f = c_.factors[i];
+      const std::string p = "/factors/" + std::to_string(i);
+      if (!isFactorName(f.factor.name))
+        bad(p + "/name", json(f.factor.name).dump() +
+                             " is not a factor name: a letter, then letters, digits or _ (it becomes a model term)");
+      if (!names.insert(f.factor.name).second) bad(p + "/name", "\"" + f.factor.name + "\" names two factors");
+      if (!keys.insert(f.key).second) bad(p + "/key", "'" + f.key + "' is set by two factors");
+      if (f.key == c_.seedKey) bad(p + "/key", "'" + f.key + "' is the runs' random seed (/seed_key)");
+      if (!std::isfinite(f.factor.low) || !std::isfinite(f.factor.high)) bad(p, "low and high must be finite");
+    }
+    // A key that takes a whole number between low and high but not a fraction cannot be a
+    // factor (a design's levels and the ascent's steps are fractions of the box). Then each
+    // factor's low and high alone on the base simulation, which names the bound at fault, and
+    // the centre and the corners together.
+    for (std::size_t i = 0; i < c_.factors.size(); ++i) {
+      const auto& f = c_.factors[i].factor;
+      const std::string p = "/factors/" + std::to_string(i), key = c_.factors[i].key;
+      // The same value as a JSON integer and as a JSON number with a fraction part: only a
+      // whole-number key tells them apart.
+      const double whole = std::round(f.low + (f.high - f.low) / std::numbers::pi);
+      if (valid(withOne(i, static_cast<long long>(whole))) && !valid(withOne(i, whole)))
+        bad(p + "/key", "'" + key +
+                            "' takes whole numbers only: a design's levels lie between low and high, so it "
+                            "cannot be a factor");
+      simulateConfig(withOne(i, f.low), c_.baseSeed, p + "/low", key + " = " + json(f.low).dump());
+      simulateConfig(withOne(i, f.high), c_.baseSeed, p + "/high", key + " = " + json(f.high).dump());
+    }
+    const auto centre = centres();
+    simulate(centre, c_.baseSeed, "/factors", "the centre of the factor box (" + describe(centre) + ")");
+    if (c_.factors.size() > kMaxCornerFactors) return;
+    for (std::size_t mask = 0; mask < (std::size_t{1} << c_.factors.size()); ++mask) {
+      std::vector<double> corner;
+      for (std::size_t i = 0; i < c_.factors.size(); ++i)
+        corner.push_back((mask >> i) & 1 ? c_.factors[i].factor.high : c_.factors[i].factor.low);
+      simulate(corner, c_.baseSeed, "/factors", "the corner " + describe(corner) + " of the factor box");
+    }
+  }
+
+  void target() const {
+    const auto& t = c_.target;
+    if (!(t.mean > 0 && t.mean < 90))
+      bad(c_.targetPhotos.empty() && t.values.empty() ? "/target/mean_deg" : "/target",
+          "a repose angle lies between 0 and 90 degrees, got " + json(t.mean).dump());
+    for (std::size_t i = 0; i < t.values.size(); ++i)
+      if (!(t.values[i] > 0 && t.values[i] < 90))
+        bad(c_.targetPhotos.empty() ? "/target/values/" + std::to_string(i) : "/target/photos",
+            "a repose angle lies between 0 and 90 degrees, got " + json(t.values[i]).dump());
+    if (!std::isfinite(t.sd) || t.sd < 0) bad("/target/sd_deg", "must be a finite number >= 0");
+    if (!at("/target/n").is_number_integer() || at("/target/n").get<long long>() < 0)
+      bad("/target/n", "must be a whole number >= 0, got " + at("/target/n").dump());
+  }
+
+  void seeds() const {
+    integer("/base_seed", 0, kMaxSeed);
+    const auto& def = heapConfigDefaults();
+    const json::json_pointer seedKey(c_.seedKey);
+    if (!def.contains(seedKey) || !def[seedKey].is_number_integer())
+      bad("/seed_key",
+          "'" + c_.seedKey + "' is not a whole-number heap-config key (the runs' seed: /fill/random_seed)");
+  }
+
+  void stages() {
+    const bool screeningSkipped = at("/screening/skip").get<bool>();
+    for (const char* stage : {"/screening", "/ascent", "/surface"})
+      integer(std::string(stage) + "/replicates", 1, kMaxReplicates);
+    integer("/screening/center_points", 0, kMaxCentrePoints);
+    integer("/surface/center_points", 0, kMaxCentrePoints);
+    openInterval("/screening/alpha", 0, 1);
+    if (screeningSkipped) {
+      significant_ = factorList("/screening/significant");
+    } else {
+      if (!at("/screening/significant").is_null())
+        bad("/screening/significant", "is given only with \"skip\": true (screening finds the significant factors)");
+      const auto runs = integer("/screening/runs", 1, 1'000);
+      try {
+        screeningDesign(factorsOf(), static_cast<std::size_t>(runs), 0);
+      } catch (const std::exception& e) {
+        bad("/screening/runs", e.what());
+      }
+    }
+    integer("/ascent/steps", 1, kMaxSteps);
+    const json& ranges = at("/surface/ranges");
+    if (!ranges.is_null())
+      surfaceRanges(ranges, screeningSkipped);
+    else if (at("/ascent/skip").get<bool>())
+      bad("/ascent/skip", "give /surface/ranges when skipping the ascent (the surface's box comes from it)");
+    oneOf("/surface/design", {"grid", "bbd", "ccd"});
+    if (!at("/surface/skip").get<bool>()) surfaceDesignFits();
+    verification();
+  }
+
+  void executor() const {
+    oneOf("/executor/kind", {"local", "slurm"});
+    integer("/executor/jobs", 1, kMaxJobs);
+    integer("/executor/threads_per_run", 1, kMaxThreads);
+    try {
+      requireSlurmPartition(at("/executor/slurm_partition").get<std::string>(), "is");
+    } catch (const std::exception& e) {
+      bad("/executor/slurm_partition", e.what());
+    }
+    oneOf("/on_failure", {"stop", "continue"});
+  }
+
+ private:
+  std::vector<doe::Factor> factorsOf() const {
+    std::vector<doe::Factor> f;
+    for (const auto& cf : c_.factors) f.push_back(cf.factor);
+    return f;
+  }
+
+  void surfaceRanges(const json& ranges, bool screeningSkipped) const {
+    if (!ranges.is_object()) bad("/surface/ranges", "must be an object {factor: [low, high]}");
+    for (auto it = ranges.begin(); it != ranges.end(); ++it) {
+      const std::string p = "/surface/ranges/" + it.key();
+      factorIndex("/surface/ranges", it.key());
+      const json& r = it.value();
+      if (!r.is_array() || r.size() != 2 || !(number(p, r[0]) < number(p, r[1])))
+        bad(p, "give [low, high] with low < high");
+    }
+    // Without screening's answer any factor may be significant, and each needs its range.
+    std::vector<std::size_t> needed = significant_;
+    if (!screeningSkipped)
+      for (std::size_t i = 0; i < c_.factors.size(); ++i) needed.push_back(i);
+    for (const auto i : needed) {
+      const auto& name = c_.factors[i].factor.name;
+      if (!ranges.contains(name))
+        bad("/surface/ranges", "no range for factor " + name +
+                                   (screeningSkipped ? std::string(" (it is significant)")
+                                                     : std::string(" (screening may find any factor significant)")));
+      auto point = centres();
+      for (const double end : {ranges[name][0].get<double>(), ranges[name][1].get<double>()}) {
+        point[i] = end;
+        simulate(point, c_.baseSeed, "/surface/ranges/" + name, c_.factors[i].key + " = " + json(end).dump());
+      }
+    }
+  }
+
+  // The number of surface factors is screening's answer; where it is known, the design must
+  // exist for it, and where not, for at least one count the screening could give.
+  void surfaceDesignFits() const {
+    const std::string kind = at("/surface/design");
+    std::string why;
+    const std::size_t lo = significant_.empty() ? 1 : significant_.size();
+    const std::size_t hi = significant_.empty() ? c_.factors.size() : significant_.size();
+    for (std::size_t k = lo; k <= hi; ++k) {
+      try {
+        surfaceDesign(std::vector<doe::Factor>(k, {"x", 0, 1}), kind, 0);
+        return;
+      } catch (const std::exception& e) {
+        why = e.what();
+      }
+    }
+    bad("/surface/design", why);
+  }
+
+  void verification() const {
+    integer("/verification/repeats", 2, kMaxRepeats);
+    integer("/verification/rounds", 1, kMaxRounds);
+    integer("/verification/first_seed", 0, kMaxSeed);
+    openInterval("/verification/alpha", 0, 1);
+    const double tolerance = number("/verification/tolerance_pct", at("/verification/tolerance_pct"));
+    if (!(tolerance > 0 && tolerance <= 100)) bad("/verification/tolerance_pct", "must be in (0, 100]");
+    const json& point = at("/verification/point");
+    if (point.is_null()) {
+      if (at("/surface/skip").get<bool>())
+        bad("/verification/point", "give the parameters to verify when skipping the surface");
+      return;
+    }
+    if (!point.is_object()) bad("/verification/point", "must be an object {factor: value}");
+    auto values = centres();
+    for (auto it = point.begin(); it != point.end(); ++it)
+      values[factorIndex("/verification/point", it.key())] = number("/verification/point/" + it.key(), it.value());
+    simulate(values, at("/verification/first_seed").get<unsigned>(), "/verification/point",
+             "the point " + describe(values));
+  }
+
+  const CalibrateConfig& c_;
+  const fs::path& file_;
+  std::vector<std::size_t> significant_;  // given when screening is skipped
+};
+
+}  // namespace
+
+bool isFactorName(const std::string& name) {
+  static const std::regex pattern("[A-Za-z][A-Za-z0-9_]*");
+  return std::regex_match(name, pattern);
+}
+
+void checkCalibrateConfig(const CalibrateConfig& config, const fs::path& file) {
+  Checker check(config, file);
+  check.target();
+  check.seeds();
+  check.factors();
+  check.stages();
+  check.executor();
+}
+
+}  // namespace repose::cli
