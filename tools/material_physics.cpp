@@ -21,8 +21,9 @@ std::string num(double v) {
   return buf;
 }
 
-void require(bool ok, const char* function, const char* what, double value) {
-  if (!ok) throw std::invalid_argument(std::string(function) + ": " + what + " out of range: " + num(value));
+// The message names the quantity as the seed-test tables do, not the function that checks it.
+void require(bool ok, const char* what, double value) {
+  if (!ok) throw std::invalid_argument(std::string(what) + " out of range: " + num(value));
 }
 
 constexpr double kPi = std::numbers::pi;
@@ -81,18 +82,18 @@ double axisRatioFor(double ratio) {
 }  // namespace
 
 double seedVolumeMm3(double L, double W, double T) {
-  require(L > 0, "seedVolumeMm3", "length", L);
-  require(W > 0, "seedVolumeMm3", "width", W);
-  require(T > 0, "seedVolumeMm3", "thickness", T);
+  require(L > 0, "length", L);
+  require(W > 0, "width", W);
+  require(T > 0, "thickness", T);
   const double denominator = 12 * L - 6 * std::sqrt(W * T);
-  require(denominator > 0, "seedVolumeMm3", "width × thickness (larger than 4 L²)", W * T);
+  require(denominator > 0, "width × thickness (larger than 4 L²)", W * T);
   return kPi * W * T * L * L / denominator;  // Wang et al. 2022, eq. 1
 }
 
 ContactCurvature seedContactCurvature(double L, double W, double T) {
-  require(T > 0, "seedContactCurvature", "thickness", T);
-  require(W >= T, "seedContactCurvature", "width (less than the thickness)", W);
-  require(L >= W, "seedContactCurvature", "length (less than the width)", L);
+  require(T > 0, "thickness", T);
+  require(W >= T, "width (less than the thickness)", W);
+  require(L >= W, "length (less than the width)", L);
   const auto arcRadius = [T](double chord) { return (T * T / 4 + chord * chord / 4) / T; };  // eq. 13
   ContactCurvature c;
   c.minRadiusMm = arcRadius(W);
@@ -102,7 +103,9 @@ ContactCurvature seedContactCurvature(double L, double W, double T) {
 }
 
 HertzEllipse hertzEllipse(double cosTheta) {
-  require(cosTheta >= 0 && cosTheta <= 0.9999, "hertzEllipse", "cos theta", cosTheta);
+  require(cosTheta >= 0 && cosTheta <= 0.9999,
+          "cos θ of the contact ellipse (from the seed's length and width; the Hertz solution needs 0 to 0.9999)",
+          cosTheta);
   HertzEllipse h;
   h.axisRatio = axisRatioFor((1 + cosTheta) / (1 - cosTheta));
   const double q = h.axisRatio;
@@ -117,11 +120,10 @@ HertzEllipse hertzEllipse(double cosTheta) {
 }
 
 double hertzYoungsModulusMpa(double F, double d, double nu, const ContactCurvature& c) {
-  require(F > 0, "hertzYoungsModulusMpa", "load", F);
-  require(d > 0, "hertzYoungsModulusMpa", "deformation", d);
-  require(nu > -1 && nu < 0.5, "hertzYoungsModulusMpa", "Poisson ratio", nu);
-  require(c.minRadiusMm > 0 && c.maxRadiusMm >= c.minRadiusMm, "hertzYoungsModulusMpa", "radius of curvature",
-          c.minRadiusMm);
+  require(F > 0, "load", F);
+  require(d > 0, "deformation", d);
+  require(nu > -1 && nu < 0.5, "Poisson ratio", nu);
+  require(c.minRadiusMm > 0 && c.maxRadiusMm >= c.minRadiusMm, "radius of curvature", c.minRadiusMm);
   const double ku = hertzEllipse(c.cosTheta).ku;
   const double curvature = std::cbrt(1 / c.minRadiusMm + 1 / c.maxRadiusMm);
   // Wang et al. 2022, eq. 12 (ASAE S368.4 with equal upper and lower contacts)
@@ -129,25 +131,25 @@ double hertzYoungsModulusMpa(double F, double d, double nu, const ContactCurvatu
 }
 
 double shearModulus(double E, double nu) {
-  require(E > 0, "shearModulus", "Young's modulus", E);
-  require(nu > -1 && nu < 0.5, "shearModulus", "Poisson ratio", nu);
+  require(E > 0, "Young's modulus", E);
+  require(nu > -1 && nu < 0.5, "Poisson ratio", nu);
   return E / (2 * (1 + nu));  // Wang et al. 2022, eq. 14
 }
 
 double restitutionFromDrop(double h, double hRebound) {
-  require(h > 0, "restitutionFromDrop", "drop height", h);
-  require(hRebound >= 0 && hRebound <= h, "restitutionFromDrop", "rebound height", hRebound);
+  require(h > 0, "drop height", h);
+  require(hRebound >= 0 && hRebound <= h, "rebound height", hRebound);
   return std::sqrt(hRebound / h);  // Wang et al. 2022, eq. 15
 }
 
 double staticFrictionFromAngle(double angleDeg) {
-  require(angleDeg >= 0 && angleDeg < 90, "staticFrictionFromAngle", "angle", angleDeg);
+  require(angleDeg >= 0 && angleDeg < 90, "angle", angleDeg);
   return std::tan(angleDeg * kPi / 180);
 }
 
 double immersionDensityKgM3(double massG, double volumeCm3) {
-  require(massG > 0, "immersionDensityKgM3", "mass", massG);
-  require(volumeCm3 > 0, "immersionDensityKgM3", "displaced volume", volumeCm3);
+  require(massG > 0, "mass", massG);
+  require(volumeCm3 > 0, "displaced volume", volumeCm3);
   return massG / volumeCm3 * 1000;  // g/cm³ → kg/m³
 }
 

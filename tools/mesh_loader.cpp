@@ -21,7 +21,9 @@ dem::TriangleMesh loadClosedMesh(const std::filesystem::path& file, double metre
   const aiScene* scene =
       importer.ReadFile(name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_FindDegenerates |
                                   aiProcess_SortByPType | aiProcess_DropNormals);
-  if (scene == nullptr) throw std::runtime_error("cannot read mesh " + name + ": " + importer.GetErrorString());
+  if (scene == nullptr)
+    throw std::runtime_error(name + ": not a mesh that can be read as STL, PLY or OBJ (the importer says: " +
+                             importer.GetErrorString() + ")");
   dem::TriangleMesh mesh;
   std::map<std::array<float, 3>, int> index;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {

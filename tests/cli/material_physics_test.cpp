@@ -14,7 +14,7 @@ TEST_CASE("material: eq. 1 seed volume against hand values") {
   // SH361's mean axes: √(9.30 · 4.64) = 6.56902, 12 · 22.34 − 6 · 6.56902 = 228.66588,
   // π · 9.30 · 4.64 · 22.34² = 67658.5 → 295.88 mm³ (the mean volume, 299.55, is larger: V is convex).
   CHECK(seedVolumeMm3(22.34, 9.30, 4.64) == doctest::Approx(295.88).epsilon(2e-5));
-  CHECK_THROWS_WITH_AS(seedVolumeMm3(0, 1, 1), "seedVolumeMm3: length out of range: 0", std::invalid_argument);
+  CHECK_THROWS_WITH_AS(seedVolumeMm3(0, 1, 1), "length out of range: 0", std::invalid_argument);
 }
 
 TEST_CASE("material: eq. 13 radii of curvature of a seed between plates") {
@@ -79,7 +79,8 @@ TEST_CASE("material: K_U from GSL matches an independent quadrature and the sphe
   }
   // K_U falls as the contact becomes more elongated.
   CHECK(hertzEllipse(0.9).ku < hertzEllipse(0.5).ku);
-  CHECK_THROWS_AS(hertzEllipse(1.0), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(hertzEllipse(1.0), doctest::Contains("cos θ of the contact ellipse (from the seed's length"),
+                       std::invalid_argument);
 }
 
 TEST_CASE("material: eq. 12 on a sphere agrees with the exact Hertz deformation") {
@@ -92,15 +93,14 @@ TEST_CASE("material: eq. 12 on a sphere agrees with the exact Hertz deformation"
   // The sphere's arc radius from eq. 13 is ((2R/2)² + (2R/2)²)/(2R) = R.
   CHECK(fromEq12 == doctest::Approx(E * 0.338 / (3 / (2 * std::numbers::pi * std::sqrt(2.0)))).epsilon(1e-9));
   CHECK_THROWS_WITH_AS(hertzYoungsModulusMpa(F, -0.1, nu, seedContactCurvature(10, 10, 10)),
-                       "hertzYoungsModulusMpa: deformation out of range: -0.1", std::invalid_argument);
+                       "deformation out of range: -0.1", std::invalid_argument);
 }
 
 TEST_CASE("material: eq. 14, eq. 15, tan of the incline and immersion density") {
   CHECK(shearModulus(22.69, 0.35) == doctest::Approx(8.4037).epsilon(1e-4));  // Table 2: 8.40
   CHECK(restitutionFromDrop(170, 0.41 * 0.41 * 170) == doctest::Approx(0.41));
   CHECK(restitutionFromDrop(170, 170) == doctest::Approx(1));
-  CHECK_THROWS_WITH_AS(restitutionFromDrop(170, 171), "restitutionFromDrop: rebound height out of range: 171",
-                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(restitutionFromDrop(170, 171), "rebound height out of range: 171", std::invalid_argument);
   CHECK(staticFrictionFromAngle(45) == doctest::Approx(1));
   CHECK(staticFrictionFromAngle(23.75) == doctest::Approx(0.44004).epsilon(1e-4));
   CHECK_THROWS_AS(staticFrictionFromAngle(90), std::invalid_argument);

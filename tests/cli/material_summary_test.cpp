@@ -48,6 +48,6 @@ TEST_CASE("material: a physics error in a row names the file and row") {
   t.sizeFile = "size.csv";
   t.sizes.push_back({2, 1.0, 9.0, 9.0});  // W·T = 81 > 4 L²: eq. 1's denominator is negative
   CHECK_THROWS_WITH_AS(summarizeMaterial(t),
-                       "size.csv: row 2: seedVolumeMm3: width × thickness (larger than 4 L²) out of range: 81",
+                       "size.csv: row 2: width × thickness (larger than 4 L²) out of range: 81",
                        std::runtime_error);
 }
