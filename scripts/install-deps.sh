@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Installs Repose's build and test dependencies from Debian 12 packages.
-# Idempotent: packages already present are skipped; works as root or through sudo.
+# Installs Repose's build dependencies from Debian 12 packages; with --test also what the test
+# suite needs beyond them (Slurm and munge, whose daemons the Slurm test starts on localhost:
+# a quickstart does not need them). Idempotent: packages already present are skipped; works as
+# root or through sudo.
 set -euo pipefail
 
 packages=(
@@ -8,8 +10,10 @@ packages=(
   libopencv-dev libeigen3-dev libgsl-dev libosmesa6-dev
   nlohmann-json3-dev doctest-dev libcli11-dev libassimp-dev
   libbenchmark-dev gnuplot-nox
-  slurm-wlm munge
 )
+if [ "${1:-}" = --test ]; then
+  packages+=(slurm-wlm munge)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
