@@ -78,7 +78,7 @@ void World::Impl::guard(std::int64_t unstableBody) const {
   std::ostringstream msg;
   msg << "dem::World: the run went unstable at step " << steps << " (t = " << time << " s): " << why.str()
       << "; reduce the time step (now " << dt << " s; WorldDef::timeStep or rayleighFraction)";
-  throw std::runtime_error(msg.str());
+  throw UnstableRunError(msg.str(), why.str(), steps, time, dt);
 }
 
 }  // namespace dem

@@ -24,6 +24,19 @@ struct RestartFormatError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The run went unstable (a non-finite state, a body faster than WorldDef::maxSpeed, an overlap
+/// beyond WorldDef::maxOverlapFraction): the time step is too large for the materials. what()
+/// names the WorldDef fields that set the step; the fields let a caller name its own settings.
+struct UnstableRunError : std::runtime_error {
+  UnstableRunError(const std::string& message, std::string why, std::int64_t atStep, double atTime, double stepSize)
+      : std::runtime_error(message), cause(std::move(why)), step(atStep), time(atTime), timeStep(stepSize) {}
+  /// What went wrong, e.g. "spheres 3 and 9 overlap by 31 % of the smaller radius (limit 25 %)".
+  std::string cause;
+  std::int64_t step = 0;  ///< the step that went unstable
+  double time = 0;        ///< [s]
+  double timeStep = 0;    ///< the step size [s]
+};
+
 /// A multi-sphere DEM world: materials, clump templates, clump instances (bodies), walls.
 /// Build it with the add* calls, then step(). Bodies are numbered in the order they were added,
 /// spheres body by body (the spheres of one body are contiguous). Not copyable (large state);
@@ -74,7 +87,7 @@ class World {
 
   // --- running ----------------------------------------------------------------------------
   /// One time step (velocity Verlet + symmetric free-rotor splitting, docs/DEM.md). Throws
-  /// std::runtime_error when the run goes unstable (NaN, excessive overlap or speed).
+  /// UnstableRunError when the run goes unstable (NaN, excessive overlap or speed).
   void step();
   /// `steps` time steps, bit for bit the same as as many calls of step() but faster: between
   /// the calls of one advance a body goes on into the next step's drift as soon as its forces
