@@ -31,7 +31,9 @@ struct SimulateOptions {
 };
 
 std::atomic<bool> gInterrupted{false};
-extern "C" void onInterrupt(int) { gInterrupted.store(true); }
+extern "C" void onInterrupt(int) {
+  gInterrupted.store(true);
+}
 
 // "[lift] 0.212 / 0.96 s  KE/seed 3.1e-06 J  ETA 12 s" on one rewritten terminal line.
 class ProgressLine {
@@ -60,8 +62,17 @@ class ProgressLine {
   std::chrono::steady_clock::time_point stageStart_{}, last_{};
 };
 
+// A `--set` the config cannot take is a mistake in the command, like an unknown option.
+HeapConfig loadConfig(const SimulateOptions& o) {
+  try {
+    return loadHeapConfig(o.config, o.sets);
+  } catch (const OverrideError& e) {
+    throw UsageError(e.what());
+  }
+}
+
 void runSimulate(const SimulateOptions& o) {
-  const HeapConfig config = loadHeapConfig(o.config, o.sets);
+  const HeapConfig config = loadConfig(o);
   const fs::path out = o.out.empty() ? fs::path(config.name + "-out") : fs::path(o.out);
   if (!o.resume && fs::exists(out / "result.json"))
     throw UsageError(out.string() + " already holds a result.json; choose another --out, or --resume");

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "config_reader.h"
 #include "json_config.h"
 
 namespace repose::cli {
@@ -32,72 +33,21 @@ constexpr const char* kDefaults = R"json({
              "px_per_mm": 8}
 })json";
 
-struct Reader {
-  const nlohmann::json& j;
-  const std::string& origin;
+MaterialConfig material(const ConfigReader& r, const std::string& p) {
+  return {r.positive(p + "/density_kg_m3"), r.positive(p + "/shear_modulus_pa"),
+          r.within(p + "/poisson_ratio", -1, 0.5, true, true)};
+}
 
-  const nlohmann::json& at(const std::string& pointer) const { return j.at(nlohmann::json::json_pointer(pointer)); }
+PairConfig pair(const ConfigReader& r, const std::string& p) {
+  return {r.within(p + "/restitution", 0, 1, true, false), r.nonNegative(p + "/static_friction"),
+          r.nonNegative(p + "/rolling_friction")};
+}
 
-  [[noreturn]] void fail(const std::string& pointer, const std::string& rule) const {
-    throw std::runtime_error(origin + ": " + pointer + " = " + at(pointer).dump() + ": " + rule);
-  }
-
-  double number(const std::string& pointer) const {
-    const auto& v = at(pointer);
-    if (!v.is_number()) fail(pointer, "must be a number");
-    const double x = v.get<double>();
-    if (!std::isfinite(x)) fail(pointer, "must be finite");
-    return x;
-  }
-  double positive(const std::string& pointer) const {
-    const double x = number(pointer);
-    if (!(x > 0)) fail(pointer, "must be > 0");
-    return x;
-  }
-  double nonNegative(const std::string& pointer) const {
-    const double x = number(pointer);
-    if (x < 0) fail(pointer, "must be >= 0");
-    return x;
-  }
-  double within(const std::string& pointer, double lo, double hi, bool loOpen, bool hiOpen) const {
-    const double x = number(pointer);
-    const bool ok = (loOpen ? x > lo : x >= lo) && (hiOpen ? x < hi : x <= hi);
-    if (!ok)
-      fail(pointer, std::string("must be in ") + (loOpen ? "(" : "[") + std::to_string(lo) + ", " + std::to_string(hi) +
-                        (hiOpen ? ")" : "]"));
-    return x;
-  }
-  int integer(const std::string& pointer, int lo, int hi) const {
-    const auto& v = at(pointer);
-    if (!v.is_number_integer()) fail(pointer, "must be a whole number");
-    const auto x = v.get<long long>();
-    if (x < lo || x > hi) fail(pointer, "must be from " + std::to_string(lo) + " to " + std::to_string(hi));
-    return static_cast<int>(x);
-  }
-  std::string oneOf(const std::string& pointer, const std::vector<std::string>& allowed) const {
-    const auto& v = at(pointer);
-    std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    if (v.is_string())
-      for (const auto& a : allowed)
-        if (v.get<std::string>() == a) return a;
-    fail(pointer, "must be one of " + list);
-  }
-
-  MaterialConfig material(const std::string& p) const {
-    return {positive(p + "/density_kg_m3"), positive(p + "/shear_modulus_pa"),
-            within(p + "/poisson_ratio", -1, 0.5, true, true)};
-  }
-  PairConfig pair(const std::string& p) const {
-    return {within(p + "/restitution", 0, 1, true, false), nonNegative(p + "/static_friction"),
-            nonNegative(p + "/rolling_friction")};
-  }
-  StageConfig stage(const std::string& p) const {
-    StageConfig s{positive(p + "/ke_per_particle_j"), nonNegative(p + "/min_time_s"), positive(p + "/max_time_s")};
-    if (s.maxTimeS <= s.minTimeS) fail(p + "/max_time_s", "must be larger than " + p + "/min_time_s");
-    return s;
-  }
-};
+StageConfig stage(const ConfigReader& r, const std::string& p) {
+  StageConfig s{r.positive(p + "/ke_per_particle_j"), r.nonNegative(p + "/min_time_s"), r.positive(p + "/max_time_s")};
+  if (s.maxTimeS <= s.minTimeS) r.fail(p + "/max_time_s", "must be larger than " + p + "/min_time_s");
+  return s;
+}
 
 }  // namespace
 
@@ -108,24 +58,25 @@ const nlohmann::json& heapConfigDefaults() {
 
 HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin, const std::filesystem::path& baseDir,
                            const std::vector<std::string>& overrides) {
-  const nlohmann::json j = applyOverrides(overlayConfig(heapConfigDefaults(), user, origin), overrides);
-  const Reader r{j, origin};
+  const nlohmann::json j =
+      applyOverrides(heapConfigDefaults(), overlayConfig(heapConfigDefaults(), user, origin), overrides);
+  const ConfigReader r{j, origin};
   HeapConfig c;
   c.json = j;
-  if (!j["name"].is_string()) r.fail("/name", "must be a string");
-  c.name = j["name"].get<std::string>();
-  if (const auto& t = j["seed"]["template_file"]; !t.is_null()) {
-    if (!t.is_string() || t.get<std::string>().empty()) r.fail("/seed/template_file", "must be a file name or null");
-    c.seedTemplateFile = baseDir / t.get<std::string>();
+  c.name = r.text("/name");
+  if (!r.isNull("/seed/template_file")) {
+    const std::string t = r.text("/seed/template_file");
+    if (t.empty()) r.fail("/seed/template_file", "must be a file name or null");
+    c.seedTemplateFile = baseDir / t;
   }
   c.seedLengthMm = r.positive("/seed/length_mm");
   c.seedWidthMm = r.positive("/seed/width_mm");
   c.seedThicknessMm = r.positive("/seed/thickness_mm");
   c.seedSpheres = r.integer("/seed/spheres", 5, 300);
-  c.seed = r.material("/seed_material");
-  c.steel = r.material("/steel_material");
-  c.seedSeed = r.pair("/seed_seed");
-  c.seedSteel = r.pair("/seed_steel");
+  c.seed = material(r, "/seed_material");
+  c.steel = material(r, "/steel_material");
+  c.seedSeed = pair(r, "/seed_seed");
+  c.seedSteel = pair(r, "/seed_steel");
   c.volumeMeanMm3 = r.positive("/volume_distribution/mean_mm3");
   c.volumeSdMm3 = r.nonNegative("/volume_distribution/sd_mm3");
   c.volumeTruncateSd = r.positive("/volume_distribution/truncate_sd");
@@ -144,7 +95,7 @@ HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin
                                   " mm) does not fit the cylinder (" + std::to_string(c.cylinderDiameterMm) + " mm)");
   c.fillMethod = r.oneOf("/fill/method", {"place", "rain"});
   c.fillCount = r.integer("/fill/count", 1, 10'000'000);
-  if (!j["fill"]["height_mm"].is_null()) {
+  if (!r.isNull("/fill/height_mm")) {
     c.fillHeightMm = r.positive("/fill/height_mm");
     if (*c.fillHeightMm >= c.cylinderHeightMm)
       r.fail("/fill/height_mm",
@@ -152,21 +103,20 @@ HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin
   }
   c.rainRatePerS = r.positive("/fill/rain_rate_per_s");
   c.randomSeed = static_cast<unsigned>(r.integer("/fill/random_seed", 0, 2'147'483'647));
+  c.settle = stage(r, "/stages/settle");
+  c.heapSettle = stage(r, "/stages/heap_settle");
   c.timeStepFraction = r.within("/solver/time_step_fraction", 0, 1, true, false);
-  if (!j["solver"]["time_step_s"].is_null()) c.timeStepS = r.positive("/solver/time_step_s");
+  if (!r.isNull("/solver/time_step_s")) c.timeStepS = r.positive("/solver/time_step_s");
   c.rollingModel = r.oneOf("/solver/rolling_model", {"type_a", "type_c", "none"});
   c.threads = r.integer("/solver/threads", 0, 1024);
-  c.settle = r.stage("/stages/settle");
-  c.heapSettle = r.stage("/stages/heap_settle");
   c.windowLow = r.within("/measure/window_low", 0, 1, false, true);
   c.windowHigh = r.within("/measure/window_high", 0, 1, true, false);
   if (c.windowHigh <= c.windowLow) r.fail("/measure/window_high", "must be larger than /measure/window_low");
   c.azimuthSlices = r.integer("/measure/azimuth_slices", 1, 360);
-  c.vtkSeries = j["output"]["vtk_series"].get<bool>();
+  c.vtkSeries = r.boolean("/output/vtk_series");
   c.vtkIntervalS = r.positive("/output/vtk_interval_s");
-  c.render = j["output"]["render"].get<bool>();
-  for (std::size_t i = 0; i < j["output"]["views_deg"].size(); ++i)
-    c.viewsDeg.push_back(r.number("/output/views_deg/" + std::to_string(i)));
+  c.render = r.boolean("/output/render");
+  c.viewsDeg = r.numbers("/output/views_deg");
   c.pxPerMm = r.positive("/output/px_per_mm");
   return c;
 }

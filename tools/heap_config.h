@@ -70,8 +70,9 @@ struct HeapConfig {
 /// The defaults as JSON: every key a heap-test config may have.
 const nlohmann::json& heapConfigDefaults();
 
-/// Reads a config file, lays it over the defaults, applies `--set key=value` overrides and checks
-/// every value. Errors name the file and the key (JSON pointer) and say what is allowed.
+/// Reads a config file, lays it over the defaults, applies `key=value` overrides and checks every
+/// value. Errors name the file and the key (JSON pointer) and say what is allowed; a bad override
+/// is an OverrideError (json_config.h).
 HeapConfig loadHeapConfig(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 
 /// The same from JSON already in memory; `origin` names it in messages, `baseDir` resolves paths.

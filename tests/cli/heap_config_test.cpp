@@ -1,4 +1,9 @@
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
+#include <string>
+
+#include <unistd.h>
 
 #include <doctest/doctest.h>
 
@@ -11,6 +16,14 @@ using repose::cli::parseHeapConfig;
 namespace {
 repose::cli::HeapConfig parse(const json& j, const std::vector<std::string>& sets = {}) {
   return parseHeapConfig(j, "cfg.json", "/cfgdir", sets);
+}
+
+std::filesystem::path scratchFile(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / ("repose-heapcfg-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto file = dir / name;
+  std::ofstream(file) << text;
+  return file;
 }
 }  // namespace
 
@@ -65,13 +78,54 @@ TEST_CASE("heap config: non-physical values are refused before any work") {
   CHECK_THROWS_WITH_AS(parse(json{{"solver", {{"rolling_model", "cdt"}}}}),
                        "cfg.json: /solver/rolling_model = \"cdt\": must be one of type_a, type_c, none",
                        std::runtime_error);
-  CHECK_THROWS_WITH_AS(parse(json{{"seed", {{"spheres", 2}}}}),
-                       "cfg.json: /seed/spheres = 2: must be from 5 to 300", std::runtime_error);
+  CHECK_THROWS_WITH_AS(parse(json{{"seed", {{"spheres", 2}}}}), "cfg.json: /seed/spheres = 2: must be from 5 to 300",
+                       std::runtime_error);
 }
 
 TEST_CASE("json config: overrides need key=value and reading names the file") {
-  CHECK_THROWS_WITH_AS(repose::cli::applyOverrides(json{{"a", 1}}, {"a"}), "--set 'a': expected key=value",
-                       std::runtime_error);
+  const json a{{"a", 1}};
+  CHECK_THROWS_WITH_AS(repose::cli::applyOverrides(a, a, {"a"}), "--set 'a': expected key=value",
+                       repose::cli::OverrideError);
   CHECK_THROWS_WITH_AS(repose::cli::readJsonFile("/nonexistent/c.json"), "/nonexistent/c.json: cannot open for reading",
                        std::runtime_error);
+}
+
+TEST_CASE("heap config: null is a named error unless the key's default is null") {
+  CHECK_THROWS_WITH_AS(parse(json{{"seed", nullptr}}), "cfg.json: /seed must be an object, got null",
+                       std::runtime_error);
+  CHECK_THROWS_WITH_AS(parse(json{{"output", {{"render", nullptr}}}}),
+                       "cfg.json: /output/render must be true or false, got null", std::runtime_error);
+  CHECK_THROWS_WITH_AS(parse(json{{"output", nullptr}}, {"output.render=false"}),
+                       "cfg.json: /output must be an object, got null", std::runtime_error);
+  CHECK_THROWS_WITH_AS(parse(json{{"output", {{"views_deg", nullptr}}}}),
+                       "cfg.json: /output/views_deg must be an array, got null", std::runtime_error);
+  CHECK_THROWS_WITH_AS(parse(json::object(), {"fill.count=null"}),
+                       "--set fill.count: /fill/count must be a number, got null", repose::cli::OverrideError);
+  // A value of the wrong kind inside an array is named too.
+  CHECK_THROWS_WITH_AS(parse(json{{"output", {{"views_deg", {0, "x"}}}}}),
+                       "cfg.json: /output/views_deg/1 = \"x\": must be a number", std::runtime_error);
+  // Where the default is null, null is the default's meaning.
+  const auto c = parse(json{{"fill", {{"height_mm", nullptr}}},
+                            {"solver", {{"time_step_s", nullptr}}},
+                            {"seed", {{"template_file", nullptr}}}});
+  CHECK_FALSE(c.fillHeightMm.has_value());
+  CHECK_FALSE(c.timeStepS.has_value());
+  CHECK_FALSE(c.seedTemplateFile.has_value());
+  // A key whose default is null can be set back to null by an override.
+  CHECK_FALSE(parse(json{{"fill", {{"height_mm", 40}}}}, {"fill.height_mm=null"}).fillHeightMm.has_value());
+}
+
+TEST_CASE("json config: a number out of range or a folder is named with the file, and the byte") {
+  // 1e400 takes bytes 20 to 24.
+  const auto file = scratchFile("overflow.json", "{\"fill\": {\"count\": 1e400}}");
+  CHECK_THROWS_WITH_AS(repose::cli::readJsonFile(file),
+                       (file.string() + ": not valid JSON (byte 24: the number 1e400 is out of range)").c_str(),
+                       std::runtime_error);
+  // Byte 22 is the '}' where a key should follow the comma.
+  const auto bad = scratchFile("syntax.json", "{\"fill\": {\"count\": 1,}}");
+  CHECK_THROWS_WITH_AS(repose::cli::readJsonFile(bad), (bad.string() + ": not valid JSON (byte 22)").c_str(),
+                       std::runtime_error);
+  CHECK_THROWS_WITH_AS(repose::cli::readJsonFile(file.parent_path()),
+                       (file.parent_path().string() + ": is a folder, not a file").c_str(), std::runtime_error);
+  std::filesystem::remove_all(file.parent_path());
 }

@@ -139,7 +139,7 @@ TEST_CASE("simulate: a non-physical or unknown config key stops before any work"
   CHECK(r.err.find("/seed_steel/restitution = 0: must be in (0") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "out"));
   const auto s = runRepose("simulate '" + cfg.string() + "' --set seed_seed.friction=0.3");
-  CHECK(s.exitCode == 1);
+  CHECK(s.exitCode == 2);  // how the command was called
   CHECK(s.err.find("unknown key /seed_seed/friction") != std::string::npos);
   fs::remove_all(dir);
 }
@@ -303,5 +303,29 @@ TEST_CASE(
   CHECK(r.exitCode == 1);
   CHECK(r.err.find("/fill/height_mm = 210: must be below /cylinder/height_mm (210.0 mm)") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("simulate: a --set the config cannot take exits 2, in a calibrate config's set list 1") {
+  const auto dir = scratch("usage");
+  const auto cfg = tinyConfig(dir);
+  for (const char* set : {"=5", "key", "seed_seed.friction=0.3", "fill.count=\"many\""}) {
+    CAPTURE(set);
+    const auto r =
+        runRepose("simulate '" + cfg.string() + "' --out '" + (dir / "out").string() + "' --set '" + set + "'");
+    CHECK(r.exitCode == 2);
+    CHECK(r.err.rfind("repose: error: --set ", 0) == 0);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+  CHECK_FALSE(fs::exists(dir / "out"));
+  // The same assignment in a config file is a mistake in the file.
+  const auto calibrate = dir / "calibrate.json";
+  std::ofstream(calibrate) << json{{"simulation", "tiny.json"},
+                                   {"set", {"seed_seed.friction=0.3"}},
+                                   {"target", {{"mean_deg", 20}, {"sd_deg", 1}, {"n", 5}}}}
+                                  .dump();
+  const auto c = runRepose("calibrate '" + calibrate.string() + "' --workdir '" + (dir / "w").string() + "' --plan");
+  CHECK(c.exitCode == 1);
+  CHECK(c.err.find("unknown key /seed_seed/friction") != std::string::npos);
   fs::remove_all(dir);
 }
