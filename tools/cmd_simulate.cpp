@@ -71,6 +71,15 @@ HeapConfig loadConfig(const SimulateOptions& o) {
   }
 }
 
+// Removes `dir` if it holds no file (a run that failed before writing one leaves no trace).
+void removeIfNoFiles(const fs::path& dir) {
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec))
+    if (!it->is_directory()) return;
+  if (!ec) fs::remove_all(dir, ec);
+}
+
 void runSimulate(const SimulateOptions& o) {
   const HeapConfig config = loadConfig(o);
   const fs::path out = o.out.empty() ? fs::path(config.name + "-out") : fs::path(o.out);
@@ -78,6 +87,7 @@ void runSimulate(const SimulateOptions& o) {
     throw UsageError(out.string() + " already holds a result.json; choose another --out, or --resume");
   if (!o.resume && fs::exists(out / "progress.json"))
     throw UsageError(out.string() + " holds an unfinished run; add --resume to continue it");
+  const bool outExisted = fs::exists(out);
 
   gInterrupted.store(false);
   std::signal(SIGINT, onInterrupt);
@@ -89,7 +99,13 @@ void runSimulate(const SimulateOptions& o) {
   control.threads = o.threads;
   control.interrupted = &gInterrupted;
   control.progress = [&](const HeapProgress& p) { progress(p); };
-  const auto result = runHeapTest(config, control);
+  nlohmann::json result;
+  try {
+    result = runHeapTest(config, control);
+  } catch (...) {
+    if (!outExisted) removeIfNoFiles(out);
+    throw;
+  }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 

@@ -1,6 +1,8 @@
 #include "heap_config.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "config_reader.h"
@@ -34,7 +36,8 @@ constexpr const char* kDefaults = R"json({
 })json";
 
 MaterialConfig material(const ConfigReader& r, const std::string& p) {
-  return {r.positive(p + "/density_kg_m3"), r.positive(p + "/shear_modulus_pa"),
+  return {r.within(p + "/density_kg_m3", kMinDensityKgM3, kMaxDensityKgM3, false, false, "kg/m³"),
+          r.within(p + "/shear_modulus_pa", kMinShearModulusPa, kMaxShearModulusPa, false, false, "Pa"),
           r.within(p + "/poisson_ratio", -1, 0.5, true, true)};
 }
 
@@ -56,6 +59,11 @@ const nlohmann::json& heapConfigDefaults() {
   return defaults;
 }
 
+double cylinderCapacity(const HeapConfig& c) {
+  const double radius = 0.5 * c.cylinderDiameterMm;
+  return kMaxPackingFraction * std::numbers::pi * radius * radius * c.cylinderHeightMm / c.volumeMeanMm3;
+}
+
 HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin, const std::filesystem::path& baseDir,
                            const std::vector<std::string>& overrides) {
   const nlohmann::json j =
@@ -63,6 +71,7 @@ HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin
   const ConfigReader r{j, origin};
   HeapConfig c;
   c.json = j;
+  c.origin = origin;
   c.name = r.text("/name");
   if (!r.isNull("/seed/template_file")) {
     const std::string t = r.text("/seed/template_file");
@@ -101,12 +110,22 @@ HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin
       r.fail("/fill/height_mm",
              "must be below /cylinder/height_mm (" + nlohmann::json(c.cylinderHeightMm).dump() + " mm)");
   }
+  // A count fill makes every seed before the first step; a fill to a height stops at the height
+  // (or when the cylinder is full), so there the count is only a cap and may be any size.
+  if (!c.fillHeightMm && c.fillCount > cylinderCapacity(c))
+    r.fail("/fill/count", "more seeds than the cylinder (" + formatNumber(c.cylinderDiameterMm) + " mm x " +
+                              formatNumber(c.cylinderHeightMm) + " mm) can hold: at most about " +
+                              std::to_string(static_cast<long long>(cylinderCapacity(c))) + " seeds of " +
+                              formatNumber(c.volumeMeanMm3) + " mm³ at a packing fraction of " +
+                              formatNumber(kMaxPackingFraction) + "; lower it or fill to /fill/height_mm");
   c.rainRatePerS = r.positive("/fill/rain_rate_per_s");
   c.randomSeed = static_cast<unsigned>(r.integer("/fill/random_seed", 0, 2'147'483'647));
   c.settle = stage(r, "/stages/settle");
   c.heapSettle = stage(r, "/stages/heap_settle");
   c.timeStepFraction = r.within("/solver/time_step_fraction", 0, 1, true, false);
-  if (!r.isNull("/solver/time_step_s")) c.timeStepS = r.positive("/solver/time_step_s");
+  if (!r.isNull("/solver/time_step_s"))
+    c.timeStepS = r.within("/solver/time_step_s", kMinTimeStepS, std::min(c.settle.maxTimeS, c.heapSettle.maxTimeS),
+                           false, false, "s (at most the shorter stage time limit, /stages/*/max_time_s)");
   c.rollingModel = r.oneOf("/solver/rolling_model", {"type_a", "type_c", "none"});
   c.threads = r.integer("/solver/threads", 0, 1024);
   c.windowLow = r.within("/measure/window_low", 0, 1, false, true);

@@ -11,10 +11,25 @@ namespace repose::cli {
 
 /// Elastic properties of one material (Table 6 / 13 of the paper).
 struct MaterialConfig {
-  double densityKgM3 = 0;     ///< density [kg/m³], > 0
-  double shearModulusPa = 0;  ///< shear modulus G [Pa], > 0
+  double densityKgM3 = 0;     ///< density [kg/m³], in [kMinDensityKgM3, kMaxDensityKgM3]
+  double shearModulusPa = 0;  ///< shear modulus G [Pa], in [kMinShearModulusPa, kMaxShearModulusPa]
   double poissonRatio = 0;    ///< Poisson ratio ν, in (−1, 0.5)
 };
+
+// The plausible range of a material (docs/CONFIG.md says why): a value outside it is a unit slip
+// or a typo, and would end in a time step the stages cannot use.
+inline constexpr double kMinShearModulusPa = 1e3;   ///< a soft gel
+inline constexpr double kMaxShearModulusPa = 1e12;  ///< above diamond's 4.8e11 Pa
+inline constexpr double kMinDensityKgM3 = 1;        ///< the lightest aerogels
+inline constexpr double kMaxDensityKgM3 = 30'000;   ///< above osmium's 22,590 kg/m³
+
+/// The shortest time step a heap config may ask for [s]: even the shortest stage would take
+/// 10^11 steps below it.
+inline constexpr double kMinTimeStepS = 1e-12;
+
+/// The densest packing any seed population is taken to reach in the cylinder: Kepler's bound for
+/// spheres (0.7405); random packings of ellipsoids reach 0.735 (Donev et al. 2004).
+inline constexpr double kMaxPackingFraction = 0.74;
 
 /// Contact properties of one material pair.
 struct PairConfig {
@@ -35,6 +50,7 @@ struct StageConfig {
 /// docs/CONFIG.md). Defaults are the paper's SH361 values.
 struct HeapConfig {
   std::string name;
+  std::string origin;  ///< the config's file (or what stands for it), for messages
   // Seed shape: a template file from `repose shape`, or a parametric seed of these sizes.
   std::optional<std::filesystem::path> seedTemplateFile;  ///< resolved against the config's folder
   double seedLengthMm = 0, seedWidthMm = 0, seedThicknessMm = 0;
@@ -75,8 +91,11 @@ const nlohmann::json& heapConfigDefaults();
 /// is an OverrideError (json_config.h).
 HeapConfig loadHeapConfig(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 
-/// The same from JSON already in memory; `origin` names it in messages, `baseDir` resolves paths.
+/// The same from JSON already in memory; `origin` names it in messages, `baseDir` resolves paths,
 HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin, const std::filesystem::path& baseDir,
                            const std::vector<std::string>& overrides = {});
+
+/// The most seeds a cylinder can hold: its volume at kMaxPackingFraction over the mean seed volume.
+double cylinderCapacity(const HeapConfig& config);
 
 }  // namespace repose::cli

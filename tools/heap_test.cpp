@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <new>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include "atomic_file.h"
 #include "clump_template_io.h"
 #include "heap_angle.h"
+#include "heap_time_step.h"
 #include "image_output.h"
 #include "json_config.h"
 #include "particle_factory.h"
@@ -116,6 +118,14 @@ json toJson(const StageRun& s) {
           {"ke_per_seed_j", s.kePerSeed}};
 }
 
+// A rest stage or the lift that ran no step reached no time limit: its limit is shorter than the
+// step, which requireUsableTimeStep refuses before the run; this says so if a path slipped past.
+void requireSteps(const StageRun& s, double limit, double timeStep) {
+  if (s.run.steps == 0 && s.run.reason == dem::StopReason::timeLimit)
+    throw std::logic_error("stage " + s.name + " ran no step: its time limit (" + std::to_string(limit) +
+                           " s) is shorter than the time step (" + std::to_string(timeStep) + " s)");
+}
+
 class HeapTest {
  public:
   HeapTest(const HeapConfig& c, const HeapRunControl& ctl) : c_(c), ctl_(ctl) {}
@@ -123,11 +133,12 @@ class HeapTest {
   json run();
 
  private:
+  json runStages();
   bool interrupted() const { return ctl_.interrupted && ctl_.interrupted->load(); }
   void report(const dem::World& world, const std::string& stage, double t, double limit) const {
     if (ctl_.progress) ctl_.progress({stage, t, limit, kePerSeed(world)});
   }
-  std::unique_ptr<Scene> build(const dem::ClumpShape& seed, json& fill);
+  std::unique_ptr<Scene> build(const dem::ClumpShape& seed, const SeedFactory& factory, json& fill);
   // The fill has made every seed /fill/count allows.
   bool allSeedsUsed(const dem::World& w) const { return w.bodyCount() >= static_cast<std::size_t>(c_.fillCount); }
   dem::RunResult runToRest(dem::World& w, const std::string& label, const StageConfig& s);
@@ -152,12 +163,12 @@ class HeapTest {
   double nextFrame_ = 0;
   json result_;
   std::vector<std::string> warnings_;
+  std::string stage_ = "fill";  // the stage running, for an error's message
 };
 
-std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, json& fill) {
+std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, const SeedFactory& factory, json& fill) {
   const auto start = std::chrono::steady_clock::now();
   const bool toHeight = c_.fillHeightMm.has_value();
-  const SeedFactory factory(seed, c_);
   dem::WorldDef def;
   def.rayleighFraction = c_.timeStepFraction;
   if (c_.timeStepS) {
@@ -339,10 +350,12 @@ int HeapTest::placeToHeight(dem::World& w, const SeedFactory& factory, dem::Mate
 
 StageRun HeapTest::restStage(const std::string& name, const StageConfig& s) {
   auto& w = scene_->world;
+  stage_ = name;
   const auto start = std::chrono::steady_clock::now();
   StageRun out{name, runToRest(w, name, s), 0, 0};
   out.wallSeconds = seconds(start);
   out.kePerSeed = kePerSeed(w);
+  requireSteps(out, s.maxTimeS, w.timeStep());
   if (!interrupted() && out.run.reason == dem::StopReason::timeLimit)
     warnings_.push_back("stage " + name + " reached its time limit (" + std::to_string(s.maxTimeS) +
                         " s) before the seeds were at rest");
@@ -351,8 +364,9 @@ StageRun HeapTest::restStage(const std::string& name, const StageConfig& s) {
 
 StageRun HeapTest::liftStage() {
   auto& w = scene_->world;
+  stage_ = "lift";
   const double v = 1e-3 * c_.liftSpeedMmS, clearance = 1e-3 * c_.liftClearanceMm;
-  const double limit = 2 * (scene_->wallHeight + clearance) / v + 0.5;
+  const double limit = liftTimeLimit(c_, scene_->wallHeight);
   const double t0 = w.time();
   const auto start = std::chrono::steady_clock::now();
   w.setWallVelocity(scene_->cylinder, {0, 0, v});
@@ -367,6 +381,7 @@ StageRun HeapTest::liftStage() {
   w.setWallVelocity(scene_->cylinder, Eigen::Vector3d::Zero());
   out.wallSeconds = seconds(start);
   out.kePerSeed = kePerSeed(w);
+  requireSteps(out, limit, w.timeStep());
   return out;
 }
 
@@ -396,7 +411,19 @@ void HeapTest::finishStage(StageRun s) {
 }
 
 json HeapTest::run() {
-  fs::create_directories(ctl_.outDir);
+  try {
+    return runStages();
+  } catch (const dem::UnstableRunError& e) {
+    throw std::runtime_error(describeInstability(e, c_, stage_));
+  } catch (const std::bad_alloc&) {
+    // The count fill makes all its seeds before the first step: most often, too many of them.
+    throw std::runtime_error("not enough memory for the heap test (stage " + stage_ + ", " +
+                             (scene_ ? std::to_string(scene_->world.bodyCount()) + " seeds made, " : std::string()) +
+                             "/fill/count = " + std::to_string(c_.fillCount) + ")");
+  }
+}
+
+json HeapTest::runStages() {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<std::string> order{"fill", "settle", "lift", "heap_settle"};
   std::size_t next = 0;
@@ -423,6 +450,15 @@ json HeapTest::run() {
       restartedWhy = e.what();
     }
   }
+  // A fresh run makes its seed and checks the time step it will give before writing anything.
+  std::optional<dem::ClumpShape> seed;
+  std::optional<SeedFactory> factory;
+  if (!scene_) {
+    seed = seedShapeFor(c_);
+    factory.emplace(*seed, c_);
+    requireUsableTimeStep(c_, timeStepRange(c_, factory->smallestRadius(), factory->smallestRadiusOfLargestSeed()));
+  }
+  fs::create_directories(ctl_.outDir);
   if (!scene_) {
     result_ = {{"repose_version", REPOSE_VERSION}, {"config", c_.json}, {"stages", json::array()}};
     if (!restartedWhy.empty()) warnings_.push_back(restartedWhy + "; the run was started again from the fill");
@@ -434,7 +470,7 @@ json HeapTest::run() {
   }
   if (next == 0) {
     json fill;
-    scene_ = build(seedShapeFor(c_), fill);
+    scene_ = build(*seed, *factory, fill);
     result_["fill"] = fill;
     result_["time_step_s"] = scene_->world.timeStep();
     finishStage({"fill", {dem::StopReason::criterion, fill["steps"], fill["simulated_s"]}, fill["wall_s"], 0});

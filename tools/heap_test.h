@@ -14,9 +14,9 @@ namespace repose::cli {
 
 /// Where a running heap test is, for a progress display.
 struct HeapProgress {
-  std::string stage;       ///< "fill", "settle", "lift", "heap_settle"
-  double stageTime = 0;    ///< simulated time in this stage [s]
-  double stageLimit = 0;   ///< the stage's time limit [s]
+  std::string stage;                ///< "fill", "settle", "lift", "heap_settle"
+  double stageTime = 0;             ///< simulated time in this stage [s]
+  double stageLimit = 0;            ///< the stage's time limit [s]
   double kineticEnergyPerSeed = 0;  ///< [J]
 };
 
@@ -35,7 +35,8 @@ dem::ClumpShape seedShapeFor(const HeapConfig& config);
 /// Runs the bottomless-cylinder test (fill → settle → lift → heap settle) and measures the heap.
 /// Writes outDir/result.json (atomically; "complete": false when interrupted), the final state
 /// (final_state.csv, final_0.vtp + final.pvd) and a restart file after each stage. Returns the
-/// result JSON. Throws on bad input or an unstable run (the message suggests a smaller step).
+/// result JSON. Throws on bad input or an unstable run (the message names the config key that sets
+/// the step); a fresh run checks its time step (requireUsableTimeStep) before it writes anything.
 nlohmann::json runHeapTest(const HeapConfig& config, const HeapRunControl& control);
 
 /// Thrown when HeapRunControl::interrupted stopped the run; result.json says what was done.

@@ -39,6 +39,9 @@ class SeedFactory {
   std::vector<SeedDraw> drawMany(dem::World& world, dem::MaterialId material, gsl_rng* rng, std::size_t count) const;
   /// The extreme sphere radii any draw can have [m] (at the truncation).
   double smallestRadius() const { return minRadius_ * scale(-config_.volumeTruncateSd); }
+  /// The smallest sphere of the largest seed a draw can give [m]: no population's smallest
+  /// sphere is larger.
+  double smallestRadiusOfLargestSeed() const { return minRadius_ * scale(config_.volumeTruncateSd); }
   double largestRadius() const { return maxRadius_ * scale(config_.volumeTruncateSd); }
   double largestBoundingRadius() const;  ///< [m]
 

@@ -1,5 +1,7 @@
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -8,6 +10,7 @@
 #include <doctest/doctest.h>
 
 #include "heap_config.h"
+#include "heap_time_step.h"
 #include "json_config.h"
 
 using nlohmann::json;
@@ -68,7 +71,8 @@ TEST_CASE("heap config: unknown keys are named by JSON pointer") {
 
 TEST_CASE("heap config: non-physical values are refused before any work") {
   CHECK_THROWS_WITH_AS(parse(json{{"seed_material", {{"shear_modulus_pa", -1}}}}),
-                       "cfg.json: /seed_material/shear_modulus_pa = -1: must be > 0", std::runtime_error);
+                       "cfg.json: /seed_material/shear_modulus_pa = -1: must be in [1000, 1e+12] Pa",
+                       std::runtime_error);
   CHECK_THROWS_WITH_AS(parse(json{{"seed_steel", {{"restitution", 1.2}}}}),
                        doctest::Contains("/seed_steel/restitution = 1.2: must be in (0"), std::runtime_error);
   CHECK_THROWS_WITH_AS(parse(json{{"seed_seed", {{"static_friction", -0.1}}}}),
@@ -128,4 +132,94 @@ TEST_CASE("json config: a number out of range or a folder is named with the file
   CHECK_THROWS_WITH_AS(repose::cli::readJsonFile(file.parent_path()),
                        (file.parent_path().string() + ": is a folder, not a file").c_str(), std::runtime_error);
   std::filesystem::remove_all(file.parent_path());
+}
+
+TEST_CASE("heap config: moduli and densities outside their plausible ranges are refused, steel's too") {
+  // The review's probes: 1e300 gave a time step of 2.2e-152 s (modulus) or 3.5e143 s (density) and stages of 0
+  // steps; 8.4 Pa is 8.4 MPa typed in the wrong unit.
+  CHECK_THROWS_WITH_AS(parse(json{{"seed_material", {{"shear_modulus_pa", 1e300}}}}),
+                       "cfg.json: /seed_material/shear_modulus_pa = 1e+300: must be in [1000, 1e+12] Pa",
+                       std::runtime_error);
+  CHECK_THROWS_WITH_AS(parse(json::object(), {"seed_material.shear_modulus_pa=8.4"}),
+                       "cfg.json: /seed_material/shear_modulus_pa = 8.4: must be in [1000, 1e+12] Pa",
+                       std::runtime_error);
+  CHECK_THROWS_WITH_AS(parse(json{{"seed_material", {{"density_kg_m3", 1e300}}}}),
+                       "cfg.json: /seed_material/density_kg_m3 = 1e+300: must be in [1, 30000] kg/m³",
+                       std::runtime_error);
+  CHECK_THROWS_WITH_AS(parse(json{{"steel_material", {{"density_kg_m3", 0.5}}}}),
+                       "cfg.json: /steel_material/density_kg_m3 = 0.5: must be in [1, 30000] kg/m³",
+                       std::runtime_error);
+  CHECK_THROWS_WITH_AS(
+      parse(json{{"steel_material", {{"shear_modulus_pa", 2e12}}}}),
+      doctest::Contains("/steel_material/shear_modulus_pa = 2000000000000.0: must be in [1000, 1e+12] Pa"),
+      std::runtime_error);
+  // The bounds themselves are plausible.
+  const auto edge = parse(json{{"seed_material", {{"shear_modulus_pa", 1e3}, {"density_kg_m3", 30000}}},
+                               {"steel_material", {{"shear_modulus_pa", 1e12}, {"density_kg_m3", 1}}}});
+  CHECK(edge.seed.shearModulusPa == 1e3);
+  CHECK(edge.steel.densityKgM3 == 1);
+}
+
+TEST_CASE("heap config: an explicit time step outside [1e-12 s, the shorter stage time limit] is refused") {
+  CHECK_THROWS_WITH_AS(parse(json{{"solver", {{"time_step_s", 1e-13}}}}),
+                       "cfg.json: /solver/time_step_s = 1e-13: must be in [1e-12, 3] s (at most the shorter stage time "
+                       "limit, /stages/*/max_time_s)",
+                       std::runtime_error);
+  CHECK_THROWS_WITH_AS(parse(json{{"solver", {{"time_step_s", 4}}}}),
+                       doctest::Contains("/solver/time_step_s = 4: must be in [1e-12, 3] s"), std::runtime_error);
+  CHECK_THROWS_WITH_AS(
+      parse(json{{"solver", {{"time_step_s", 0.5}}}, {"stages", {{"heap_settle", {{"max_time_s", 0.4}}}}}}),
+      doctest::Contains("/solver/time_step_s = 0.5: must be in [1e-12, 0.4] s"), std::runtime_error);
+  CHECK(parse(json{{"solver", {{"time_step_s", 1e-5}}}}).timeStepS == 1e-5);
+}
+
+TEST_CASE("heap config: a time step the seeds' Rayleigh step and fraction give is checked against the stages") {
+  const auto c = parse(json{{"stages", {{"settle", {{"min_time_s", 0.001}, {"max_time_s", 0.004}}}}}});
+  // Steps of 1 ms lie inside [1e-12 s, 0.004 s].
+  CHECK_NOTHROW(repose::cli::requireUsableTimeStep(c, {1e-3, 1e-3}));
+  CHECK_THROWS_WITH_AS(repose::cli::requireUsableTimeStep(c, {1e-3, 5e-3}),
+                       "cfg.json: /solver/time_step_fraction = 0.2: a time step of 0.005 s (the Rayleigh step of the "
+                       "seeds' smallest sphere times the fraction) is longer than the shortest stage time limit (0.004 "
+                       "s); check /solver/time_step_fraction and /seed_material",
+                       std::runtime_error);
+  CHECK_THROWS_WITH_AS(repose::cli::requireUsableTimeStep(c, {2e-13, 1e-3}),
+                       doctest::Contains("a time step of 2e-13 s (the Rayleigh step of the seeds' smallest sphere "
+                                         "times the fraction) is below 1e-12 s"),
+                       std::runtime_error);
+  // The range comes from the Rayleigh step of the smallest and the largest seed's smallest sphere.
+  const auto range = repose::cli::timeStepRange(c, 1e-3, 2e-3);
+  const double rayleigh1mm = std::numbers::pi * 1e-3 * std::sqrt(461.5 / 8.4e6) / (0.1631 * 0.35 + 0.8766);
+  CHECK(range.shortest == doctest::Approx(0.2 * rayleigh1mm).epsilon(1e-12));
+  CHECK(range.longest == doctest::Approx(0.4 * rayleigh1mm).epsilon(1e-12));
+}
+
+TEST_CASE("heap config: an unstable run's message names the config key that sets the step, not libdem's fields") {
+  const dem::UnstableRunError e("dem::World: ...; WorldDef::timeStep or rayleighFraction",
+                                "spheres 3 and 9 overlap by 31 % of the smaller radius (limit 25 %)", 12, 0.0024, 2e-4);
+  CHECK(repose::cli::describeInstability(e, parse(json::object()), "settle") ==
+        "the run went unstable in stage settle at step 12 (t = 0.0024 s): spheres 3 and 9 overlap by 31 % of the "
+        "smaller radius (limit 25 %); lower /solver/time_step_fraction (now 0.2, a step of 0.0002 s)");
+  CHECK(repose::cli::describeInstability(e, parse(json{{"solver", {{"time_step_s", 2e-4}}}}), "lift") ==
+        "the run went unstable in stage lift at step 12 (t = 0.0024 s): spheres 3 and 9 overlap by 31 % of the smaller "
+        "radius (limit 25 %); lower /solver/time_step_s (now 0.0002 s)");
+}
+
+TEST_CASE("heap config: a count fill beyond what the cylinder can hold is refused, a fill to a height only caps") {
+  // 70 mm x 210 mm at a packing fraction of 0.74, seeds of 299.55 mm³.
+  const auto capacity = static_cast<long long>(0.74 * std::numbers::pi * 35 * 35 * 210 / 299.55);
+  CHECK(capacity == 1996);
+  CHECK_THROWS_WITH_AS(
+      parse(json{{"fill", {{"count", 10'000'000}}}}),
+      ("cfg.json: /fill/count = 10000000: more seeds than the cylinder (70 mm x 210 mm) can hold: at most about " +
+       std::to_string(capacity) +
+       " seeds of 299.55 mm³ at a packing fraction of 0.74; lower it or fill to /fill/height_mm")
+          .c_str(),
+      std::runtime_error);
+  CHECK_THROWS_AS(parse(json{{"fill", {{"count", capacity + 1}}}}), std::runtime_error);
+  CHECK(parse(json{{"fill", {{"count", capacity}}}}).fillCount == capacity);
+  CHECK(parse(json::object()).fillCount == 1500);  // the default fits
+  // A larger cylinder holds more.
+  CHECK(parse(json{{"fill", {{"count", 3000}}}, {"cylinder", {{"height_mm", 400}}}}).fillCount == 3000);
+  // A fill to a height stops at the height: its count is only a cap.
+  CHECK(parse(json{{"fill", {{"count", 10'000'000}, {"height_mm", 40}}}}).fillCount == 10'000'000);
 }

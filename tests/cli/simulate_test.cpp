@@ -329,3 +329,63 @@ TEST_CASE("simulate: a --set the config cannot take exits 2, in a calibrate conf
   CHECK(c.err.find("unknown key /seed_seed/friction") != std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("simulate: a time step the stages cannot use is refused before any work, naming its key") {
+  const auto dir = scratch("timestep");
+  const auto cfg = tinyConfig(dir);
+  const auto out = dir / "out";
+  // The softest and densest plausible seed: a Rayleigh step of milliseconds, beyond a 4 ms settle.
+  const auto slow = runRepose("simulate '" + cfg.string() + "' --out '" + out.string() +
+                              "' --set seed_material.shear_modulus_pa=1e3 --set seed_material.density_kg_m3=30000"
+                              " --set stages.settle.min_time_s=0.001 --set stages.settle.max_time_s=0.004");
+  CHECK(slow.exitCode == 1);
+  CHECK(slow.err.find("/solver/time_step_fraction = 0.2: a time step of ") != std::string::npos);
+  CHECK(slow.err.find("is longer than the shortest stage time limit (0.004 s)") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  // A fraction that makes steps of femtoseconds.
+  const auto tiny =
+      runRepose("simulate '" + cfg.string() + "' --out '" + out.string() + "' --set solver.time_step_fraction=1e-9");
+  CHECK(tiny.exitCode == 1);
+  CHECK(tiny.err.find("/solver/time_step_fraction = 1e-09: a time step of ") != std::string::npos);
+  CHECK(tiny.err.find("is below 1e-12 s") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  // The review's probe: a modulus of 1e300 Pa ran every stage for 0 steps "to its time limit".
+  const auto stiff = runRepose("simulate '" + cfg.string() + "' --out '" + out.string() +
+                               "' --set seed_material.shear_modulus_pa=1e300");
+  CHECK(stiff.exitCode == 1);
+  CHECK(stiff.err.find("/seed_material/shear_modulus_pa = 1e+300: must be in [1000, 1e+12] Pa") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("simulate: an unstable run names /solver/time_step_s, not libdem's WorldDef") {
+  const auto dir = scratch("unstable");
+  // 2 ms is about fifty Rayleigh steps of these seeds: the first contacts overlap far too much.
+  const auto cfg = tinyConfig(dir, {{"solver", {{"time_step_s", 2e-3}}}, {"output", {{"render", false}}}});
+  const auto r = runRepose("simulate '" + cfg.string() + "' --out '" + (dir / "out").string() + "' --threads 1");
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.rfind("repose: error: the run went unstable in stage ", 0) == 0);
+  CHECK(r.err.find("; lower /solver/time_step_s (now 0.002 s)") != std::string::npos);
+  CHECK(r.err.find("WorldDef") == std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("simulate: running out of memory says what ran out and leaves no empty --out folder") {
+  const auto dir = scratch("memory");
+  // A cylinder of 2 m holds ten million seeds; an address space of 1.5 GB does not.
+  const auto cfg = tinyConfig(dir, {{"fill", {{"count", 10'000'000}}},
+                                    {"cylinder", {{"diameter_mm", 2000}, {"height_mm", 2000}}},
+                                    {"plate", {{"size_mm", 2500}}}});
+  const auto out = dir / "out";
+  const int status = std::system(("ulimit -v 1500000; '" + std::string(REPOSE_EXE) + "' simulate '" + cfg.string() +
+                                  "' --out '" + out.string() + "' --threads 1 2>'" + (dir / "err.txt").string() + "'")
+                                     .c_str());
+  CHECK(WEXITSTATUS(status) == 1);
+  const std::string err = readWhole(dir / "err.txt");
+  CHECK(err.rfind("repose: error: not enough memory for the heap test (stage fill", 0) == 0);
+  CHECK(err.find("/fill/count = 10000000") != std::string::npos);
+  CHECK(err.find("bad_alloc") == std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  fs::remove_all(dir);
+}
+
