@@ -87,6 +87,8 @@ void runSimulate(const SimulateOptions& o) {
     throw UsageError(out.string() + " already holds a result.json; choose another --out, or --resume");
   if (!o.resume && fs::exists(out / "progress.json"))
     throw UsageError(out.string() + " holds an unfinished run; add --resume to continue it");
+  if (o.resume && !fs::exists(out / "progress.json"))
+    std::fprintf(stderr, "repose: warning: %s holds no run to resume; starting a fresh one\n", out.c_str());
   const bool outExisted = fs::exists(out);
 
   gInterrupted.store(false);
@@ -102,6 +104,8 @@ void runSimulate(const SimulateOptions& o) {
   nlohmann::json result;
   try {
     result = runHeapTest(config, control);
+  } catch (const HeapOutDirMismatch& e) {
+    throw UsageError(e.what());
   } catch (...) {
     if (!outExisted) removeIfNoFiles(out);
     throw;
@@ -135,7 +139,7 @@ void addSimulateCommand(CLI::App& app) {
   auto* sub = app.add_subcommand("simulate", "Simulate the bottomless-cylinder heap test and measure the heap");
   sub->add_option("config", o->config, "heap-test config (JSON; docs/CONFIG.md)")->required()->check(CLI::ExistingFile);
   sub->add_option("--set", o->sets, "override one config key: key=value (repeatable)");
-  sub->add_option("--out", o->out, "output folder (default: <name>-out)");
+  sub->add_option("--out", o->out, "output folder (default: <name>-out, <name> being the config's name or file stem)");
   sub->add_option("--threads", o->threads, "OpenMP threads (default: the config's solver/threads)")
       ->check(CLI::Range(0, 1024));
   sub->add_flag("--resume", o->resume, "continue an interrupted run in --out after its last finished stage");

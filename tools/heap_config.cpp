@@ -15,7 +15,7 @@ namespace {
 // Paper, Table 6 and Table 13 (SH361 calibrated friction). Plate: the paper prints "45 mm",
 // which cannot hold a heap from a 70 mm cylinder; 450 mm is taken (docs/CONFIG.md).
 constexpr const char* kDefaults = R"json({
-  "name": "sh361",
+  "name": null,
   "seed": {"template_file": null, "length_mm": 22.34, "width_mm": 9.30, "thickness_mm": 4.64, "spheres": 10},
   "seed_material": {"density_kg_m3": 461.5, "shear_modulus_pa": 8.4e6, "poisson_ratio": 0.35},
   "steel_material": {"density_kg_m3": 7850, "shear_modulus_pa": 8.2e10, "poisson_ratio": 0.28},
@@ -52,11 +52,29 @@ StageConfig stage(const ConfigReader& r, const std::string& p) {
   return s;
 }
 
+bool isLabelCharacter(char ch) {
+  return (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '.' || ch == '_' ||
+         ch == '-';
+}
+
 }  // namespace
 
 const nlohmann::json& heapConfigDefaults() {
   static const nlohmann::json defaults = nlohmann::json::parse(kDefaults);
   return defaults;
+}
+
+bool isPlainLabel(const std::string& name) {
+  return !name.empty() && name.size() <= 200 && name != "." && name != ".." &&
+         std::all_of(name.begin(), name.end(), isLabelCharacter);
+}
+
+std::string labelFromStem(const std::filesystem::path& file) {
+  std::string label = file.stem().string();
+  for (char& ch : label)
+    if (!isLabelCharacter(ch)) ch = '_';
+  if (label.size() > 200) label.resize(200);
+  return isPlainLabel(label) ? label : "heap";
 }
 
 double cylinderCapacity(const HeapConfig& c) {
@@ -65,14 +83,18 @@ double cylinderCapacity(const HeapConfig& c) {
 }
 
 HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin, const std::filesystem::path& baseDir,
-                           const std::vector<std::string>& overrides) {
+                           const std::vector<std::string>& overrides, const std::string& defaultLabel) {
   const nlohmann::json j =
       applyOverrides(heapConfigDefaults(), overlayConfig(heapConfigDefaults(), user, origin), overrides);
   const ConfigReader r{j, origin};
   HeapConfig c;
   c.json = j;
   c.origin = origin;
-  c.name = r.text("/name");
+  c.name = r.isNull("/name") ? defaultLabel : r.text("/name");
+  if (!isPlainLabel(c.name))
+    r.fail("/name",
+           "must be a plain label (letters, digits, '.', '_', '-'; not '.' or '..'; at most 200): it names "
+           "the folder <name>-out");
   if (!r.isNull("/seed/template_file")) {
     const std::string t = r.text("/seed/template_file");
     if (t.empty()) r.fail("/seed/template_file", "must be a file name or null");
@@ -141,7 +163,7 @@ HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin
 }
 
 HeapConfig loadHeapConfig(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  return parseHeapConfig(readJsonFile(file), file.string(), file.parent_path(), overrides);
+  return parseHeapConfig(readJsonFile(file), file.string(), file.parent_path(), overrides, labelFromStem(file));
 }
 
 }  // namespace repose::cli

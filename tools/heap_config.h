@@ -49,7 +49,7 @@ struct StageConfig {
 /// The bottomless-cylinder heap test, read from JSON (keys carry their units; see
 /// docs/CONFIG.md). Defaults are the paper's SH361 values.
 struct HeapConfig {
-  std::string name;
+  std::string name;    ///< a label ([A-Za-z0-9._-]+): `simulate` writes to <name>-out by default
   std::string origin;  ///< the config's file (or what stands for it), for messages
   // Seed shape: a template file from `repose shape`, or a parametric seed of these sizes.
   std::optional<std::filesystem::path> seedTemplateFile;  ///< resolved against the config's folder
@@ -88,12 +88,21 @@ const nlohmann::json& heapConfigDefaults();
 
 /// Reads a config file, lays it over the defaults, applies `key=value` overrides and checks every
 /// value. Errors name the file and the key (JSON pointer) and say what is allowed; a bad override
-/// is an OverrideError (json_config.h).
+/// is an OverrideError (json_config.h). Without a `name`, the label is the file's stem.
 HeapConfig loadHeapConfig(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 
 /// The same from JSON already in memory; `origin` names it in messages, `baseDir` resolves paths,
+/// `defaultLabel` (a plain label) is the label when `name` is null.
 HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin, const std::filesystem::path& baseDir,
-                           const std::vector<std::string>& overrides = {});
+                           const std::vector<std::string>& overrides = {}, const std::string& defaultLabel = "heap");
+
+/// Whether `name` can label a run and name its folder: [A-Za-z0-9._-]+, 1 to 200 characters,
+/// not "." or "..", so that <name>-out is a folder beside the others, never a path elsewhere.
+bool isPlainLabel(const std::string& name);
+
+/// A plain label made from a file's stem: each character outside [A-Za-z0-9._-] becomes '_';
+/// "heap" when nothing usable is left.
+std::string labelFromStem(const std::filesystem::path& file);
 
 /// The most seeds a cylinder can hold: its volume at kMaxPackingFraction over the mean seed volume.
 double cylinderCapacity(const HeapConfig& config);

@@ -155,6 +155,7 @@ class HeapTest {
   StageRun liftStage();
   void finishStage(StageRun s);
   void writeResult(bool complete);
+  void removeInterruptedState() const;
 
   const HeapConfig& c_;
   const HeapRunControl& ctl_;
@@ -410,6 +411,12 @@ void HeapTest::finishStage(StageRun s) {
   writeFileAtomically(ctl_.outDir / "progress.json", progress.dump(2) + "\n");
 }
 
+void HeapTest::removeInterruptedState() const {
+  std::error_code ec;
+  fs::remove(ctl_.outDir / "partial_state.csv", ec);
+  fs::remove(ctl_.outDir / "interrupted.restart", ec);
+}
+
 json HeapTest::run() {
   try {
     return runStages();
@@ -432,7 +439,7 @@ json HeapTest::runStages() {
   if (ctl_.resume && fs::exists(progressFile)) {
     const json p = readJsonFile(progressFile);
     if (p.at("config_hash") != contentHash(c_.json))
-      throw std::runtime_error(ctl_.outDir.string() + ": holds a run of a different configuration; cannot resume");
+      throw HeapOutDirMismatch(ctl_.outDir.string() + ": holds a run of a different configuration; cannot resume");
     const std::string last = p.at("result").at("stages").back().at("name");
     try {
       scene_ = std::make_unique<Scene>(
@@ -525,6 +532,8 @@ json HeapTest::runStages() {
   }
   if (c_.render && !c_.viewsDeg.empty())
     result_["image"] = renderAndMeasure(centres, radii, c_, ctl_.outDir, warnings_);
+  else if (c_.render)
+    warnings_.push_back("/output/render is true but /output/views_deg is empty: no view was rendered");
   result_["spheres"] = w.sphereCount();
   result_["seeds"] = w.bodyCount();
   result_["simulated_s"] = w.time();
@@ -533,6 +542,7 @@ json HeapTest::runStages() {
   dem::writeSpheresCsv(w, (ctl_.outDir / "final_state.csv").string());
   dem::VtkSeries(ctl_.outDir.string(), "final", 1e-3 * c_.plateSizeMm).write(w);
   writeResult(true);
+  removeInterruptedState();
   return result_;
 }
 

@@ -44,4 +44,9 @@ struct HeapInterrupted : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Thrown when HeapRunControl::resume finds in outDir a run of another configuration.
+struct HeapOutDirMismatch : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace repose::cli

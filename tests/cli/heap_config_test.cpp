@@ -109,7 +109,8 @@ TEST_CASE("heap config: null is a named error unless the key's default is null")
   CHECK_THROWS_WITH_AS(parse(json{{"output", {{"views_deg", {0, "x"}}}}}),
                        "cfg.json: /output/views_deg/1 = \"x\": must be a number", std::runtime_error);
   // Where the default is null, null is the default's meaning.
-  const auto c = parse(json{{"fill", {{"height_mm", nullptr}}},
+  const auto c = parse(json{{"name", nullptr},
+                            {"fill", {{"height_mm", nullptr}}},
                             {"solver", {{"time_step_s", nullptr}}},
                             {"seed", {{"template_file", nullptr}}}});
   CHECK_FALSE(c.fillHeightMm.has_value());
@@ -202,6 +203,24 @@ TEST_CASE("heap config: an unstable run's message names the config key that sets
   CHECK(repose::cli::describeInstability(e, parse(json{{"solver", {{"time_step_s", 2e-4}}}}), "lift") ==
         "the run went unstable in stage lift at step 12 (t = 0.0024 s): spheres 3 and 9 overlap by 31 % of the smaller "
         "radius (limit 25 %); lower /solver/time_step_s (now 0.0002 s)");
+}
+
+TEST_CASE("heap config: a name must be a plain label, and without one the label is the file's stem") {
+  for (const char* name : {"../NAME_ESCAPED", "/tmp/abs", ".", "..", "a/b", "", "tab\there"}) {
+    CAPTURE(name);
+    CHECK_THROWS_WITH_AS(parse(json{{"name", name}}), doctest::Contains("/name = "), std::runtime_error);
+    CHECK_THROWS_WITH_AS(parse(json::object(), {std::string("name=") + name}),
+                         doctest::Contains("must be a plain label"), std::runtime_error);
+  }
+  CHECK(parse(json{{"name", "SH361_run-2.b"}}).name == "SH361_run-2.b");
+  // No name: the file's stem, made a plain label; the config JSON keeps null.
+  const auto file = scratchFile("my heap (2).json", "{}");
+  const auto c = repose::cli::loadHeapConfig(file);
+  CHECK(c.name == "my_heap__2_");
+  CHECK(c.json["name"].is_null());
+  CHECK(repose::cli::loadHeapConfig(scratchFile("quick.json", "{}")).name == "quick");
+  CHECK(repose::cli::labelFromStem("..json") == "heap");  // its stem is "."
+  std::filesystem::remove_all(file.parent_path());
 }
 
 TEST_CASE("heap config: a count fill beyond what the cylinder can hold is refused, a fill to a height only caps") {

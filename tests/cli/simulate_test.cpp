@@ -118,6 +118,8 @@ TEST_CASE("simulate: an interrupted run leaves an incomplete result and resumes 
   REQUIRE_MESSAGE(restarted.exitCode == 0, restarted.err);
   const json again = json::parse(restarted.out);
   CHECK(again["complete"] == true);
+  CHECK_FALSE(fs::exists(old / "partial_state.csv"));
+  CHECK_FALSE(fs::exists(old / "interrupted.restart"));
   CHECK(again.contains("resumed_after") == false);
   CHECK(again["stages"].size() == 4);
   CHECK(again["warnings"].dump().find("written by another version of Repose") != std::string::npos);
@@ -128,6 +130,10 @@ TEST_CASE("simulate: an interrupted run leaves an incomplete result and resumes 
   CHECK(res["complete"] == true);
   CHECK(res["resumed_after"] == "fill");
   CHECK(res["stages"].size() == 4);
+  // A finished run keeps no state of its interruption.
+  CHECK_FALSE(fs::exists(out / "partial_state.csv"));
+  CHECK_FALSE(fs::exists(out / "interrupted.restart"));
+  CHECK(fs::exists(out / "final_state.csv"));
   fs::remove_all(dir);
 }
 
@@ -330,6 +336,47 @@ TEST_CASE("simulate: a --set the config cannot take exits 2, in a calibrate conf
   fs::remove_all(dir);
 }
 
+TEST_CASE("simulate: an --out folder holding a run of another configuration is a usage error, like a finished one") {
+  const auto dir = scratch("otherconfig");
+  const auto cfg = tinyConfig(dir);
+  fs::create_directories(dir / "out");
+  std::ofstream(dir / "out" / "progress.json") << json{{"config_hash", "0000000000000000"}}.dump();
+  const auto r = runRepose("simulate '" + cfg.string() + "' --out '" + (dir / "out").string() + "' --resume");
+  CHECK(r.exitCode == 2);
+  CHECK(r.err ==
+        "repose: error: " + (dir / "out").string() + ": holds a run of a different configuration; cannot resume\n");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("simulate: a name that is not a plain label is refused, without a name the label is the file's stem") {
+  const auto dir = scratch("label");
+  const auto cfg = tinyConfig(dir);
+  fs::create_directories(dir / "cwd");
+  const auto inCwd = [&](const std::string& args) {
+    return runRepose("simulate '" + cfg.string() + "' --threads 1 " + args + " --set output.render=false");
+  };
+  const auto escaped = inCwd("--set name=../NAME_ESCAPED");
+  CHECK(escaped.exitCode == 1);
+  CHECK(escaped.err.find("/name = \"../NAME_ESCAPED\": must be a plain label") != std::string::npos);
+  const auto absolute = inCwd("--set name=" + (dir / "abs").string());
+  CHECK(absolute.exitCode == 1);
+  CHECK_FALSE(fs::exists(dir / "abs-out"));
+  // Without a name, the default --out is <stem>-out in the working folder: found here by the
+  // refusal to overwrite the result it already holds.
+  json unnamed = json::parse(readWhole(cfg));
+  unnamed.erase("name");
+  std::ofstream(dir / "cwd" / "my-heap.json") << unnamed.dump();
+  fs::create_directories(dir / "cwd" / "my-heap-out");
+  std::ofstream(dir / "cwd" / "my-heap-out" / "result.json") << "{}";
+  const int status = std::system(
+      ("cd '" + (dir / "cwd").string() + "' && '" + REPOSE_EXE + "' simulate my-heap.json 2>err.txt").c_str());
+  CHECK(WEXITSTATUS(status) == 2);
+  CHECK(readWhole(dir / "cwd" / "err.txt") ==
+        "repose: error: my-heap-out already holds a result.json; choose another --out, or --resume\n");
+  CHECK_FALSE(fs::exists(dir / "cwd" / "sh361-out"));
+  fs::remove_all(dir);
+}
+
 TEST_CASE("simulate: a time step the stages cannot use is refused before any work, naming its key") {
   const auto dir = scratch("timestep");
   const auto cfg = tinyConfig(dir);
@@ -389,3 +436,17 @@ TEST_CASE("simulate: running out of memory says what ran out and leaves no empty
   fs::remove_all(dir);
 }
 
+TEST_CASE("simulate: --resume on a folder without a run says it starts afresh, a render of no views warns") {
+  const auto dir = scratch("fresh");
+  const auto cfg = tinyConfig(dir, {{"output", {{"views_deg", json::array()}}}});
+  const auto r =
+      runRepose("simulate '" + cfg.string() + "' --out '" + (dir / "out").string() + "' --threads 1 --resume --json");
+  REQUIRE_MESSAGE(r.exitCode == 0, r.err);
+  CHECK(r.err.find("repose: warning: " + (dir / "out").string() + " holds no run to resume; starting a fresh one") !=
+        std::string::npos);
+  const json res = json::parse(r.out);
+  CHECK(res["complete"] == true);
+  CHECK_FALSE(res.contains("image"));
+  CHECK(res["warnings"].dump().find("/output/render is true but /output/views_deg is empty") != std::string::npos);
+  fs::remove_all(dir);
+}
