@@ -1,3 +1,4 @@
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include "clump_preview.h"
 #include "clump_template_io.h"
 #include "commands.h"
+#include "config_reader.h"
 #include "errors.h"
 #include "json_config.h"
 #include "mesh_loader.h"
@@ -36,6 +38,13 @@ struct ShapeOptions {
   std::optional<double> minRadiusMm;
   bool json = false;
 };
+
+// A seed's sizes from a fine powder grain to a boulder [mm]: beyond them a value is a typo or a
+// unit slip (1e9 mm is 1000 km).
+constexpr double kMinSizeMm = 0.01, kMaxSizeMm = 1000;
+// The fewest voxels across the thickness a fill can resolve: with less than 2 the grid laid along
+// the length misses the solid (a 1e9 mm seed 4.64 mm thick gave "error +52481315528642 %").
+constexpr double kMinVoxelsAcross = 2;
 
 // What to fill, read from the config or the size flags.
 struct ShapeSource {
@@ -129,6 +138,27 @@ ShapeSource readConfig(const fs::path& file) {
   return src;
 }
 
+// The seed model's axes, as `repose material` takes them: the length (x, along which the grid
+// counts its voxels) the longest side, the width the middle one, the thickness the shortest.
+// Returns what is wrong, naming the sizes as `names` ({length, width, thickness}) says; empty when
+// nothing is.
+std::string seedSizeProblem(const dem::SeedShapeDef& d, int voxels, const std::array<std::string, 3>& names) {
+  const std::array<double, 3> mm{1e3 * d.length, 1e3 * d.width, 1e3 * d.thickness};
+  auto shown = [&](std::size_t i) { return names[i] + " " + formatNumber(mm[i]); };
+  for (std::size_t i = 0; i < 3; ++i)
+    if (!(mm[i] >= kMinSizeMm && mm[i] <= kMaxSizeMm))
+      return shown(i) + " mm is outside " + formatNumber(kMinSizeMm) + " … " + formatNumber(kMaxSizeMm) + " mm";
+  if (mm[1] > mm[0] || mm[2] > mm[1])
+    return shown(0) + ", " + shown(1) + ", " + shown(2) +
+           " mm: the length must be the longest side and the thickness the shortest (L >= W >= T)";
+  const double across = mm[2] * voxels / mm[0];
+  if (across < kMinVoxelsAcross)
+    return shown(2) + " mm spans " + formatNumber(across) + " of the " + std::to_string(voxels) +
+           " voxels along the length (at least " + formatNumber(kMinVoxelsAcross) +
+           " needed): raise the voxel count (at most 400) or give a less elongated seed";
+  return {};
+}
+
 ShapeSource sourceFrom(const ShapeOptions& o) {
   const bool sizeFlags = o.lengthMm || o.widthMm || o.thicknessMm;
   if (o.config.empty() == !sizeFlags)
@@ -157,6 +187,16 @@ ShapeSource sourceFrom(const ShapeOptions& o) {
     throw UsageError("sphere count must be in 5 … 300 (got " + std::to_string(src.spheres) + ")");
   if (src.voxels < 16 || src.voxels > 400)
     throw UsageError("voxels along the length must be in 16 … 400 (got " + std::to_string(src.voxels) + ")");
+  if (src.seed) {
+    const bool fromFlags = o.config.empty();
+    const std::string problem =
+        fromFlags ? seedSizeProblem(*src.seed, src.voxels, {"--length-mm", "--width-mm", "--thickness-mm"})
+                  : seedSizeProblem(*src.seed, src.voxels, {"/seed/length_mm", "/seed/width_mm", "/seed/thickness_mm"});
+    if (!problem.empty()) {
+      if (fromFlags) throw UsageError(problem);
+      throw std::runtime_error(o.config + ": " + problem);
+    }
+  }
   return src;
 }
 
@@ -271,12 +311,15 @@ void addShapeCommand(CLI::App& app) {
   sub->add_option("-o,--output", opts->output, "clump template to write (JSON)")->required();
   sub->add_option("--stl", opts->stl, "STL of the solid [mm] (default: output with .stl)");
   sub->add_option("--png", opts->png, "preview image (default: output with .png)");
-  sub->add_option("--length-mm", opts->lengthMm, "seed length L [mm], instead of a config")->check(CLI::PositiveNumber);
-  sub->add_option("--width-mm", opts->widthMm, "seed width W [mm]")->check(CLI::PositiveNumber);
-  sub->add_option("--thickness-mm", opts->thicknessMm, "seed thickness T [mm]")->check(CLI::PositiveNumber);
+  // Ranges, not CLI::PositiveNumber, whose message prints DBL_MAX in full.
+  sub->add_option("--length-mm", opts->lengthMm, "seed length L [mm], the longest side, instead of a config")
+      ->check(CLI::Range(kMinSizeMm, kMaxSizeMm));
+  sub->add_option("--width-mm", opts->widthMm, "seed width W [mm], W <= L")->check(CLI::Range(kMinSizeMm, kMaxSizeMm));
+  sub->add_option("--thickness-mm", opts->thicknessMm, "seed thickness T [mm], T <= W")
+      ->check(CLI::Range(kMinSizeMm, kMaxSizeMm));
   sub->add_option("--voxels", opts->voxels, "voxels along the length (longest side), 16 … 400 (default 120)");
   sub->add_option("--min-radius-mm", opts->minRadiusMm, "smallest sphere radius allowed [mm] (default 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, kMaxSizeMm));
   sub->add_flag("--json", opts->json, "print the report as JSON");
   sub->callback([opts] { runShape(*opts); });
 }
