@@ -31,7 +31,9 @@ struct SimulateOptions {
 };
 
 std::atomic<bool> gInterrupted{false};
-extern "C" void onInterrupt(int) { gInterrupted.store(true); }
+extern "C" void onInterrupt(int) {
+  gInterrupted.store(true);
+}
 
 // "[lift] 0.212 / 0.96 s  KE/seed 3.1e-06 J  ETA 12 s" on one rewritten terminal line.
 class ProgressLine {
@@ -60,13 +62,34 @@ class ProgressLine {
   std::chrono::steady_clock::time_point stageStart_{}, last_{};
 };
 
+// A `--set` the config cannot take is a mistake in the command, like an unknown option.
+HeapConfig loadConfig(const SimulateOptions& o) {
+  try {
+    return loadHeapConfig(o.config, o.sets);
+  } catch (const OverrideError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+// Removes `dir` if it holds no file (a run that failed before writing one leaves no trace).
+void removeIfNoFiles(const fs::path& dir) {
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec))
+    if (!it->is_directory()) return;
+  if (!ec) fs::remove_all(dir, ec);
+}
+
 void runSimulate(const SimulateOptions& o) {
-  const HeapConfig config = loadHeapConfig(o.config, o.sets);
+  const HeapConfig config = loadConfig(o);
   const fs::path out = o.out.empty() ? fs::path(config.name + "-out") : fs::path(o.out);
   if (!o.resume && fs::exists(out / "result.json"))
     throw UsageError(out.string() + " already holds a result.json; choose another --out, or --resume");
   if (!o.resume && fs::exists(out / "progress.json"))
     throw UsageError(out.string() + " holds an unfinished run; add --resume to continue it");
+  if (o.resume && !fs::exists(out / "progress.json"))
+    std::fprintf(stderr, "repose: warning: %s holds no run to resume; starting a fresh one\n", out.c_str());
+  const bool outExisted = fs::exists(out);
 
   gInterrupted.store(false);
   std::signal(SIGINT, onInterrupt);
@@ -78,7 +101,15 @@ void runSimulate(const SimulateOptions& o) {
   control.threads = o.threads;
   control.interrupted = &gInterrupted;
   control.progress = [&](const HeapProgress& p) { progress(p); };
-  const auto result = runHeapTest(config, control);
+  nlohmann::json result;
+  try {
+    result = runHeapTest(config, control);
+  } catch (const HeapOutDirMismatch& e) {
+    throw UsageError(e.what());
+  } catch (...) {
+    if (!outExisted) removeIfNoFiles(out);
+    throw;
+  }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 
@@ -108,7 +139,7 @@ void addSimulateCommand(CLI::App& app) {
   auto* sub = app.add_subcommand("simulate", "Simulate the bottomless-cylinder heap test and measure the heap");
   sub->add_option("config", o->config, "heap-test config (JSON; docs/CONFIG.md)")->required()->check(CLI::ExistingFile);
   sub->add_option("--set", o->sets, "override one config key: key=value (repeatable)");
-  sub->add_option("--out", o->out, "output folder (default: <name>-out)");
+  sub->add_option("--out", o->out, "output folder (default: <name>-out, <name> being the config's name or file stem)");
   sub->add_option("--threads", o->threads, "OpenMP threads (default: the config's solver/threads)")
       ->check(CLI::Range(0, 1024));
   sub->add_flag("--resume", o->resume, "continue an interrupted run in --out after its last finished stage");

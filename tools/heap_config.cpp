@@ -1,8 +1,11 @@
 #include "heap_config.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
+#include "config_reader.h"
 #include "json_config.h"
 
 namespace repose::cli {
@@ -12,7 +15,7 @@ namespace {
 // Paper, Table 6 and Table 13 (SH361 calibrated friction). Plate: the paper prints "45 mm",
 // which cannot hold a heap from a 70 mm cylinder; 450 mm is taken (docs/CONFIG.md).
 constexpr const char* kDefaults = R"json({
-  "name": "sh361",
+  "name": null,
   "seed": {"template_file": null, "length_mm": 22.34, "width_mm": 9.30, "thickness_mm": 4.64, "spheres": 10},
   "seed_material": {"density_kg_m3": 461.5, "shear_modulus_pa": 8.4e6, "poisson_ratio": 0.35},
   "steel_material": {"density_kg_m3": 7850, "shear_modulus_pa": 8.2e10, "poisson_ratio": 0.28},
@@ -32,72 +35,27 @@ constexpr const char* kDefaults = R"json({
              "px_per_mm": 8}
 })json";
 
-struct Reader {
-  const nlohmann::json& j;
-  const std::string& origin;
+MaterialConfig material(const ConfigReader& r, const std::string& p) {
+  return {r.within(p + "/density_kg_m3", kMinDensityKgM3, kMaxDensityKgM3, false, false, "kg/m³"),
+          r.within(p + "/shear_modulus_pa", kMinShearModulusPa, kMaxShearModulusPa, false, false, "Pa"),
+          r.within(p + "/poisson_ratio", -1, 0.5, true, true)};
+}
 
-  const nlohmann::json& at(const std::string& pointer) const { return j.at(nlohmann::json::json_pointer(pointer)); }
+PairConfig pair(const ConfigReader& r, const std::string& p) {
+  return {r.within(p + "/restitution", 0, 1, true, false), r.nonNegative(p + "/static_friction"),
+          r.nonNegative(p + "/rolling_friction")};
+}
 
-  [[noreturn]] void fail(const std::string& pointer, const std::string& rule) const {
-    throw std::runtime_error(origin + ": " + pointer + " = " + at(pointer).dump() + ": " + rule);
-  }
+StageConfig stage(const ConfigReader& r, const std::string& p) {
+  StageConfig s{r.positive(p + "/ke_per_particle_j"), r.nonNegative(p + "/min_time_s"), r.positive(p + "/max_time_s")};
+  if (s.maxTimeS <= s.minTimeS) r.fail(p + "/max_time_s", "must be larger than " + p + "/min_time_s");
+  return s;
+}
 
-  double number(const std::string& pointer) const {
-    const auto& v = at(pointer);
-    if (!v.is_number()) fail(pointer, "must be a number");
-    const double x = v.get<double>();
-    if (!std::isfinite(x)) fail(pointer, "must be finite");
-    return x;
-  }
-  double positive(const std::string& pointer) const {
-    const double x = number(pointer);
-    if (!(x > 0)) fail(pointer, "must be > 0");
-    return x;
-  }
-  double nonNegative(const std::string& pointer) const {
-    const double x = number(pointer);
-    if (x < 0) fail(pointer, "must be >= 0");
-    return x;
-  }
-  double within(const std::string& pointer, double lo, double hi, bool loOpen, bool hiOpen) const {
-    const double x = number(pointer);
-    const bool ok = (loOpen ? x > lo : x >= lo) && (hiOpen ? x < hi : x <= hi);
-    if (!ok)
-      fail(pointer, std::string("must be in ") + (loOpen ? "(" : "[") + std::to_string(lo) + ", " + std::to_string(hi) +
-                        (hiOpen ? ")" : "]"));
-    return x;
-  }
-  int integer(const std::string& pointer, int lo, int hi) const {
-    const auto& v = at(pointer);
-    if (!v.is_number_integer()) fail(pointer, "must be a whole number");
-    const auto x = v.get<long long>();
-    if (x < lo || x > hi) fail(pointer, "must be from " + std::to_string(lo) + " to " + std::to_string(hi));
-    return static_cast<int>(x);
-  }
-  std::string oneOf(const std::string& pointer, const std::vector<std::string>& allowed) const {
-    const auto& v = at(pointer);
-    std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    if (v.is_string())
-      for (const auto& a : allowed)
-        if (v.get<std::string>() == a) return a;
-    fail(pointer, "must be one of " + list);
-  }
-
-  MaterialConfig material(const std::string& p) const {
-    return {positive(p + "/density_kg_m3"), positive(p + "/shear_modulus_pa"),
-            within(p + "/poisson_ratio", -1, 0.5, true, true)};
-  }
-  PairConfig pair(const std::string& p) const {
-    return {within(p + "/restitution", 0, 1, true, false), nonNegative(p + "/static_friction"),
-            nonNegative(p + "/rolling_friction")};
-  }
-  StageConfig stage(const std::string& p) const {
-    StageConfig s{positive(p + "/ke_per_particle_j"), nonNegative(p + "/min_time_s"), positive(p + "/max_time_s")};
-    if (s.maxTimeS <= s.minTimeS) fail(p + "/max_time_s", "must be larger than " + p + "/min_time_s");
-    return s;
-  }
-};
+bool isLabelCharacter(char ch) {
+  return (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '.' || ch == '_' ||
+         ch == '-';
+}
 
 }  // namespace
 
@@ -106,26 +64,50 @@ const nlohmann::json& heapConfigDefaults() {
   return defaults;
 }
 
+bool isPlainLabel(const std::string& name) {
+  return !name.empty() && name.size() <= 200 && name != "." && name != ".." &&
+         std::all_of(name.begin(), name.end(), isLabelCharacter);
+}
+
+std::string labelFromStem(const std::filesystem::path& file) {
+  std::string label = file.stem().string();
+  for (char& ch : label)
+    if (!isLabelCharacter(ch)) ch = '_';
+  if (label.size() > 200) label.resize(200);
+  return isPlainLabel(label) ? label : "heap";
+}
+
+double cylinderCapacity(const HeapConfig& c) {
+  const double radius = 0.5 * c.cylinderDiameterMm;
+  return kMaxPackingFraction * std::numbers::pi * radius * radius * c.cylinderHeightMm / c.volumeMeanMm3;
+}
+
 HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin, const std::filesystem::path& baseDir,
-                           const std::vector<std::string>& overrides) {
-  const nlohmann::json j = applyOverrides(overlayConfig(heapConfigDefaults(), user, origin), overrides);
-  const Reader r{j, origin};
+                           const std::vector<std::string>& overrides, const std::string& defaultLabel) {
+  const nlohmann::json j =
+      applyOverrides(heapConfigDefaults(), overlayConfig(heapConfigDefaults(), user, origin), overrides);
+  const ConfigReader r{j, origin};
   HeapConfig c;
   c.json = j;
-  if (!j["name"].is_string()) r.fail("/name", "must be a string");
-  c.name = j["name"].get<std::string>();
-  if (const auto& t = j["seed"]["template_file"]; !t.is_null()) {
-    if (!t.is_string() || t.get<std::string>().empty()) r.fail("/seed/template_file", "must be a file name or null");
-    c.seedTemplateFile = baseDir / t.get<std::string>();
+  c.origin = origin;
+  c.name = r.isNull("/name") ? defaultLabel : r.text("/name");
+  if (!isPlainLabel(c.name))
+    r.fail("/name",
+           "must be a plain label (letters, digits, '.', '_', '-'; not '.' or '..'; at most 200): it names "
+           "the folder <name>-out");
+  if (!r.isNull("/seed/template_file")) {
+    const std::string t = r.text("/seed/template_file");
+    if (t.empty()) r.fail("/seed/template_file", "must be a file name or null");
+    c.seedTemplateFile = baseDir / t;
   }
   c.seedLengthMm = r.positive("/seed/length_mm");
   c.seedWidthMm = r.positive("/seed/width_mm");
   c.seedThicknessMm = r.positive("/seed/thickness_mm");
   c.seedSpheres = r.integer("/seed/spheres", 5, 300);
-  c.seed = r.material("/seed_material");
-  c.steel = r.material("/steel_material");
-  c.seedSeed = r.pair("/seed_seed");
-  c.seedSteel = r.pair("/seed_steel");
+  c.seed = material(r, "/seed_material");
+  c.steel = material(r, "/steel_material");
+  c.seedSeed = pair(r, "/seed_seed");
+  c.seedSteel = pair(r, "/seed_steel");
   c.volumeMeanMm3 = r.positive("/volume_distribution/mean_mm3");
   c.volumeSdMm3 = r.nonNegative("/volume_distribution/sd_mm3");
   c.volumeTruncateSd = r.positive("/volume_distribution/truncate_sd");
@@ -144,35 +126,44 @@ HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin
                                   " mm) does not fit the cylinder (" + std::to_string(c.cylinderDiameterMm) + " mm)");
   c.fillMethod = r.oneOf("/fill/method", {"place", "rain"});
   c.fillCount = r.integer("/fill/count", 1, 10'000'000);
-  if (!j["fill"]["height_mm"].is_null()) {
+  if (!r.isNull("/fill/height_mm")) {
     c.fillHeightMm = r.positive("/fill/height_mm");
     if (*c.fillHeightMm >= c.cylinderHeightMm)
       r.fail("/fill/height_mm",
              "must be below /cylinder/height_mm (" + nlohmann::json(c.cylinderHeightMm).dump() + " mm)");
   }
+  // A count fill makes every seed before the first step; a fill to a height stops at the height
+  // (or when the cylinder is full), so there the count is only a cap and may be any size.
+  if (!c.fillHeightMm && c.fillCount > cylinderCapacity(c))
+    r.fail("/fill/count", "more seeds than the cylinder (" + formatNumber(c.cylinderDiameterMm) + " mm x " +
+                              formatNumber(c.cylinderHeightMm) + " mm) can hold: at most about " +
+                              std::to_string(static_cast<long long>(cylinderCapacity(c))) + " seeds of " +
+                              formatNumber(c.volumeMeanMm3) + " mm³ at a packing fraction of " +
+                              formatNumber(kMaxPackingFraction) + "; lower it or fill to /fill/height_mm");
   c.rainRatePerS = r.positive("/fill/rain_rate_per_s");
   c.randomSeed = static_cast<unsigned>(r.integer("/fill/random_seed", 0, 2'147'483'647));
+  c.settle = stage(r, "/stages/settle");
+  c.heapSettle = stage(r, "/stages/heap_settle");
   c.timeStepFraction = r.within("/solver/time_step_fraction", 0, 1, true, false);
-  if (!j["solver"]["time_step_s"].is_null()) c.timeStepS = r.positive("/solver/time_step_s");
+  if (!r.isNull("/solver/time_step_s"))
+    c.timeStepS = r.within("/solver/time_step_s", kMinTimeStepS, std::min(c.settle.maxTimeS, c.heapSettle.maxTimeS),
+                           false, false, "s (at most the shorter stage time limit, /stages/*/max_time_s)");
   c.rollingModel = r.oneOf("/solver/rolling_model", {"type_a", "type_c", "none"});
   c.threads = r.integer("/solver/threads", 0, 1024);
-  c.settle = r.stage("/stages/settle");
-  c.heapSettle = r.stage("/stages/heap_settle");
   c.windowLow = r.within("/measure/window_low", 0, 1, false, true);
   c.windowHigh = r.within("/measure/window_high", 0, 1, true, false);
   if (c.windowHigh <= c.windowLow) r.fail("/measure/window_high", "must be larger than /measure/window_low");
   c.azimuthSlices = r.integer("/measure/azimuth_slices", 1, 360);
-  c.vtkSeries = j["output"]["vtk_series"].get<bool>();
+  c.vtkSeries = r.boolean("/output/vtk_series");
   c.vtkIntervalS = r.positive("/output/vtk_interval_s");
-  c.render = j["output"]["render"].get<bool>();
-  for (std::size_t i = 0; i < j["output"]["views_deg"].size(); ++i)
-    c.viewsDeg.push_back(r.number("/output/views_deg/" + std::to_string(i)));
+  c.render = r.boolean("/output/render");
+  c.viewsDeg = r.numbers("/output/views_deg");
   c.pxPerMm = r.positive("/output/px_per_mm");
   return c;
 }
 
 HeapConfig loadHeapConfig(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  return parseHeapConfig(readJsonFile(file), file.string(), file.parent_path(), overrides);
+  return parseHeapConfig(readJsonFile(file), file.string(), file.parent_path(), overrides, labelFromStem(file));
 }
 
 }  // namespace repose::cli

@@ -118,6 +118,8 @@ TEST_CASE("simulate: an interrupted run leaves an incomplete result and resumes 
   REQUIRE_MESSAGE(restarted.exitCode == 0, restarted.err);
   const json again = json::parse(restarted.out);
   CHECK(again["complete"] == true);
+  CHECK_FALSE(fs::exists(old / "partial_state.csv"));
+  CHECK_FALSE(fs::exists(old / "interrupted.restart"));
   CHECK(again.contains("resumed_after") == false);
   CHECK(again["stages"].size() == 4);
   CHECK(again["warnings"].dump().find("written by another version of Repose") != std::string::npos);
@@ -128,6 +130,10 @@ TEST_CASE("simulate: an interrupted run leaves an incomplete result and resumes 
   CHECK(res["complete"] == true);
   CHECK(res["resumed_after"] == "fill");
   CHECK(res["stages"].size() == 4);
+  // A finished run keeps no state of its interruption.
+  CHECK_FALSE(fs::exists(out / "partial_state.csv"));
+  CHECK_FALSE(fs::exists(out / "interrupted.restart"));
+  CHECK(fs::exists(out / "final_state.csv"));
   fs::remove_all(dir);
 }
 
@@ -139,7 +145,7 @@ TEST_CASE("simulate: a non-physical or unknown config key stops before any work"
   CHECK(r.err.find("/seed_steel/restitution = 0: must be in (0") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "out"));
   const auto s = runRepose("simulate '" + cfg.string() + "' --set seed_seed.friction=0.3");
-  CHECK(s.exitCode == 1);
+  CHECK(s.exitCode == 2);  // how the command was called
   CHECK(s.err.find("unknown key /seed_seed/friction") != std::string::npos);
   fs::remove_all(dir);
 }
@@ -303,5 +309,144 @@ TEST_CASE(
   CHECK(r.exitCode == 1);
   CHECK(r.err.find("/fill/height_mm = 210: must be below /cylinder/height_mm (210.0 mm)") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("simulate: a --set the config cannot take exits 2, in a calibrate config's set list 1") {
+  const auto dir = scratch("usage");
+  const auto cfg = tinyConfig(dir);
+  for (const char* set : {"=5", "key", "seed_seed.friction=0.3", "fill.count=\"many\""}) {
+    CAPTURE(set);
+    const auto r =
+        runRepose("simulate '" + cfg.string() + "' --out '" + (dir / "out").string() + "' --set '" + set + "'");
+    CHECK(r.exitCode == 2);
+    CHECK(r.err.rfind("repose: error: --set ", 0) == 0);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+  CHECK_FALSE(fs::exists(dir / "out"));
+  // The same assignment in a config file is a mistake in the file.
+  const auto calibrate = dir / "calibrate.json";
+  std::ofstream(calibrate) << json{{"simulation", "tiny.json"},
+                                   {"set", {"seed_seed.friction=0.3"}},
+                                   {"target", {{"mean_deg", 20}, {"sd_deg", 1}, {"n", 5}}}}
+                                  .dump();
+  const auto c = runRepose("calibrate '" + calibrate.string() + "' --workdir '" + (dir / "w").string() + "' --plan");
+  CHECK(c.exitCode == 1);
+  CHECK(c.err.find("unknown key /seed_seed/friction") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("simulate: an --out folder holding a run of another configuration is a usage error, like a finished one") {
+  const auto dir = scratch("otherconfig");
+  const auto cfg = tinyConfig(dir);
+  fs::create_directories(dir / "out");
+  std::ofstream(dir / "out" / "progress.json") << json{{"config_hash", "0000000000000000"}}.dump();
+  const auto r = runRepose("simulate '" + cfg.string() + "' --out '" + (dir / "out").string() + "' --resume");
+  CHECK(r.exitCode == 2);
+  CHECK(r.err ==
+        "repose: error: " + (dir / "out").string() + ": holds a run of a different configuration; cannot resume\n");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("simulate: a name that is not a plain label is refused, without a name the label is the file's stem") {
+  const auto dir = scratch("label");
+  const auto cfg = tinyConfig(dir);
+  fs::create_directories(dir / "cwd");
+  const auto inCwd = [&](const std::string& args) {
+    return runRepose("simulate '" + cfg.string() + "' --threads 1 " + args + " --set output.render=false");
+  };
+  const auto escaped = inCwd("--set name=../NAME_ESCAPED");
+  CHECK(escaped.exitCode == 1);
+  CHECK(escaped.err.find("/name = \"../NAME_ESCAPED\": must be a plain label") != std::string::npos);
+  const auto absolute = inCwd("--set name=" + (dir / "abs").string());
+  CHECK(absolute.exitCode == 1);
+  CHECK_FALSE(fs::exists(dir / "abs-out"));
+  // Without a name, the default --out is <stem>-out in the working folder: found here by the
+  // refusal to overwrite the result it already holds.
+  json unnamed = json::parse(readWhole(cfg));
+  unnamed.erase("name");
+  std::ofstream(dir / "cwd" / "my-heap.json") << unnamed.dump();
+  fs::create_directories(dir / "cwd" / "my-heap-out");
+  std::ofstream(dir / "cwd" / "my-heap-out" / "result.json") << "{}";
+  const int status = std::system(
+      ("cd '" + (dir / "cwd").string() + "' && '" + REPOSE_EXE + "' simulate my-heap.json 2>err.txt").c_str());
+  CHECK(WEXITSTATUS(status) == 2);
+  CHECK(readWhole(dir / "cwd" / "err.txt") ==
+        "repose: error: my-heap-out already holds a result.json; choose another --out, or --resume\n");
+  CHECK_FALSE(fs::exists(dir / "cwd" / "sh361-out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("simulate: a time step the stages cannot use is refused before any work, naming its key") {
+  const auto dir = scratch("timestep");
+  const auto cfg = tinyConfig(dir);
+  const auto out = dir / "out";
+  // The softest and densest plausible seed: a Rayleigh step of milliseconds, beyond a 4 ms settle.
+  const auto slow = runRepose("simulate '" + cfg.string() + "' --out '" + out.string() +
+                              "' --set seed_material.shear_modulus_pa=1e3 --set seed_material.density_kg_m3=30000"
+                              " --set stages.settle.min_time_s=0.001 --set stages.settle.max_time_s=0.004");
+  CHECK(slow.exitCode == 1);
+  CHECK(slow.err.find("/solver/time_step_fraction = 0.2: a time step of ") != std::string::npos);
+  CHECK(slow.err.find("is longer than the shortest stage time limit (0.004 s)") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  // A fraction that makes steps of femtoseconds.
+  const auto tiny =
+      runRepose("simulate '" + cfg.string() + "' --out '" + out.string() + "' --set solver.time_step_fraction=1e-9");
+  CHECK(tiny.exitCode == 1);
+  CHECK(tiny.err.find("/solver/time_step_fraction = 1e-09: a time step of ") != std::string::npos);
+  CHECK(tiny.err.find("is below 1e-12 s") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  // The review's probe: a modulus of 1e300 Pa ran every stage for 0 steps "to its time limit".
+  const auto stiff = runRepose("simulate '" + cfg.string() + "' --out '" + out.string() +
+                               "' --set seed_material.shear_modulus_pa=1e300");
+  CHECK(stiff.exitCode == 1);
+  CHECK(stiff.err.find("/seed_material/shear_modulus_pa = 1e+300: must be in [1000, 1e+12] Pa") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("simulate: an unstable run names /solver/time_step_s, not libdem's WorldDef") {
+  const auto dir = scratch("unstable");
+  // 2 ms is about fifty Rayleigh steps of these seeds: the first contacts overlap far too much.
+  const auto cfg = tinyConfig(dir, {{"solver", {{"time_step_s", 2e-3}}}, {"output", {{"render", false}}}});
+  const auto r = runRepose("simulate '" + cfg.string() + "' --out '" + (dir / "out").string() + "' --threads 1");
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.rfind("repose: error: the run went unstable in stage ", 0) == 0);
+  CHECK(r.err.find("; lower /solver/time_step_s (now 0.002 s)") != std::string::npos);
+  CHECK(r.err.find("WorldDef") == std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("simulate: running out of memory says what ran out and leaves no empty --out folder") {
+  const auto dir = scratch("memory");
+  // A cylinder of 2 m holds ten million seeds; an address space of 1.5 GB does not.
+  const auto cfg = tinyConfig(dir, {{"fill", {{"count", 10'000'000}}},
+                                    {"cylinder", {{"diameter_mm", 2000}, {"height_mm", 2000}}},
+                                    {"plate", {{"size_mm", 2500}}}});
+  const auto out = dir / "out";
+  const int status = std::system(("ulimit -v 1500000; '" + std::string(REPOSE_EXE) + "' simulate '" + cfg.string() +
+                                  "' --out '" + out.string() + "' --threads 1 2>'" + (dir / "err.txt").string() + "'")
+                                     .c_str());
+  CHECK(WEXITSTATUS(status) == 1);
+  const std::string err = readWhole(dir / "err.txt");
+  CHECK(err.rfind("repose: error: not enough memory for the heap test (stage fill", 0) == 0);
+  CHECK(err.find("/fill/count = 10000000") != std::string::npos);
+  CHECK(err.find("bad_alloc") == std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("simulate: --resume on a folder without a run says it starts afresh, a render of no views warns") {
+  const auto dir = scratch("fresh");
+  const auto cfg = tinyConfig(dir, {{"output", {{"views_deg", json::array()}}}});
+  const auto r =
+      runRepose("simulate '" + cfg.string() + "' --out '" + (dir / "out").string() + "' --threads 1 --resume --json");
+  REQUIRE_MESSAGE(r.exitCode == 0, r.err);
+  CHECK(r.err.find("repose: warning: " + (dir / "out").string() + " holds no run to resume; starting a fresh one") !=
+        std::string::npos);
+  const json res = json::parse(r.out);
+  CHECK(res["complete"] == true);
+  CHECK_FALSE(res.contains("image"));
+  CHECK(res["warnings"].dump().find("/output/render is true but /output/views_deg is empty") != std::string::npos);
   fs::remove_all(dir);
 }
