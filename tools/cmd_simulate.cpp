@@ -2,7 +2,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -13,6 +12,7 @@
 #include "errors.h"
 #include "heap_config.h"
 #include "heap_test.h"
+#include "interrupt.h"
 #include "json_config.h"
 
 namespace repose::cli {
@@ -29,11 +29,6 @@ struct SimulateOptions {
   bool resume = false;
   bool json = false;
 };
-
-std::atomic<bool> gInterrupted{false};
-extern "C" void onInterrupt(int) {
-  gInterrupted.store(true);
-}
 
 // "[lift] 0.212 / 0.96 s  KE/seed 3.1e-06 J  ETA 12 s" on one rewritten terminal line.
 class ProgressLine {
@@ -91,15 +86,15 @@ void runSimulate(const SimulateOptions& o) {
     std::fprintf(stderr, "repose: warning: %s holds no run to resume; starting a fresh one\n", out.c_str());
   const bool outExisted = fs::exists(out);
 
-  gInterrupted.store(false);
-  std::signal(SIGINT, onInterrupt);
-  std::signal(SIGTERM, onInterrupt);
+  // SIGINT/SIGTERM end the stage at a checkpoint (--resume goes on from there), also when the
+  // run was started with SIGINT ignored. The guard ends with this function.
+  const InterruptGuard interrupts;
   ProgressLine progress(!o.json && ::isatty(STDERR_FILENO));
   HeapRunControl control;
   control.outDir = out;
   control.resume = o.resume;
   control.threads = o.threads;
-  control.interrupted = &gInterrupted;
+  control.interrupted = &InterruptGuard::flag();
   control.progress = [&](const HeapProgress& p) { progress(p); };
   nlohmann::json result;
   try {
@@ -110,8 +105,6 @@ void runSimulate(const SimulateOptions& o) {
     if (!outExisted) removeIfNoFiles(out);
     throw;
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
 
   if (o.json) {
     std::cout << result.dump(2) << '\n';

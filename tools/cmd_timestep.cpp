@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "heap_config.h"
 #include "repose/dem/timestep.h"
 
 namespace repose::cli {
@@ -35,9 +36,16 @@ void addTimestepCommand(CLI::App& app) {
   auto opts = std::make_shared<TimestepOptions>();
   auto* sub = app.add_subcommand("timestep", "Rayleigh time step of the smallest sphere of a material");
   sub->add_option("--radius-mm", opts->radiusMm, "smallest sphere radius [mm]")->required()->check(CLI::PositiveNumber);
-  sub->add_option("--density-kg-m3", opts->densityKgM3, "particle density [kg/m³]")->capture_default_str();
-  sub->add_option("--shear-modulus-pa", opts->shearModulusPa, "shear modulus [Pa]")->capture_default_str();
-  sub->add_option("--poisson", opts->poisson, "Poisson ratio")->capture_default_str();
+  // The heap config's plausible ranges (docs/CONFIG.md): a unit slip is a usage error here too.
+  sub->add_option("--density-kg-m3", opts->densityKgM3, "particle density [kg/m³]")
+      ->capture_default_str()
+      ->check(CLI::Range(kMinDensityKgM3, kMaxDensityKgM3));
+  sub->add_option("--shear-modulus-pa", opts->shearModulusPa, "shear modulus [Pa]")
+      ->capture_default_str()
+      ->check(CLI::Range(kMinShearModulusPa, kMaxShearModulusPa));
+  sub->add_option("--poisson", opts->poisson, "Poisson ratio, in (-1, 0.5)")
+      ->capture_default_str()
+      ->check(CLI::Range(-0.999999, 0.499999));
   sub->add_option("--fraction", opts->fraction, "fraction of the Rayleigh step to use")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));

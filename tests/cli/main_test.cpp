@@ -1,6 +1,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -61,9 +62,22 @@ TEST_CASE("usage errors exit 2 with one line on stderr") {
 }
 
 TEST_CASE("runtime errors exit 1 with one line on stderr") {
-  const auto r = runRepose("timestep --radius-mm 1 --shear-modulus-pa -5");
+  const auto file = std::filesystem::temp_directory_path() / ("repose-badjson-" + std::to_string(::getpid()) + ".json");
+  { std::ofstream(file) << "{\"name\": "; }
+  const auto r = runRepose("simulate '" + file.string() + "' --threads 1");
   CHECK(r.exitCode == 1);
-  CHECK(r.err == "repose: error: rayleighTimeStep: shear modulus out of range: -5.000000\n");
+  CHECK(r.err.rfind("repose: error: " + file.string() + ": not valid JSON", 0) == 0);
+  CHECK(r.err.find('\n') == r.err.size() - 1);
+  std::filesystem::remove(file);
+}
+
+TEST_CASE("timestep refuses material constants outside the heap config's plausible ranges") {
+  const auto r = runRepose("timestep --radius-mm 1 --shear-modulus-pa -5");
+  CHECK(r.exitCode == 2);
+  CHECK(r.err.find("--shear-modulus-pa") != std::string::npos);
+  CHECK(runRepose("timestep --radius-mm 1 --shear-modulus-pa 1e300").exitCode == 2);
+  CHECK(runRepose("timestep --radius-mm 1 --density-kg-m3 1e300").exitCode == 2);
+  CHECK(runRepose("timestep --radius-mm 1 --poisson 0.5").exitCode == 2);
 }
 
 TEST_CASE("repose timestep --json gives the time step") {
