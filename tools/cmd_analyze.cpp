@@ -26,12 +26,13 @@ struct AnalyzeOptions {
   std::string levels;
   std::string saveModel;
   bool noIntercept = false;
+  bool noInterceptCoded = false;
   bool noCurvature = false;
   bool json = false;
 };
 
 doe::ModelTerms modelTerms(const AnalyzeOptions& o) {
-  const bool intercept = !o.noIntercept;
+  const bool intercept = !o.noIntercept && !o.noInterceptCoded;
   if (o.model == "linear") return doe::ModelTerms::linear(o.factors, intercept);
   if (o.model == "interaction") return doe::ModelTerms::interaction(o.factors, intercept);
   if (o.model == "quadratic") return doe::ModelTerms::quadratic(o.factors, intercept);
@@ -67,9 +68,13 @@ std::string equation(const std::string& response, const doe::Analysis& a) {
 void printHuman(const AnalyzeOptions& o, const doe::Analysis& a) {
   std::cout << "Response " << o.response << ": " << a.statistics.n << " runs, " << a.statistics.p << " model terms";
   if (a.curvatureTested) std::cout << ", centre points tested as curvature";
+  if (a.fittedInActualUnits)
+    std::cout << ", no intercept: through the origin of the actual units";
+  else if (!a.terms.hasIntercept())
+    std::cout << ", no intercept: through the design centre (the coded origin)";
   std::cout << "\nCoding:";
   for (const auto& f : a.factors) std::cout << " " << f.name << " [" << f.low << ", " << f.high << "] -> [-1, 1];";
-  std::cout << "\n\nANOVA (partial sums of squares, coded units)\n";
+  std::cout << "\n\nANOVA (partial sums of squares, " << (a.fittedInActualUnits ? "actual" : "coded") << " units)\n";
   std::vector<std::vector<std::string>> rows;
   for (const auto& r : a.anova)
     rows.push_back({r.source, formatNumber(r.ss, 6), std::to_string(r.df), formatNumber(r.ms, 6), formatNumber(r.F, 5),
@@ -137,6 +142,7 @@ void runAnalyze(AnalyzeOptions o) {
   const auto terms = modelTerms(o);
   doe::AnalysisOptions options;
   options.curvature = !o.noCurvature;
+  options.origin = o.noInterceptCoded ? doe::Origin::coded : doe::Origin::actual;
   const auto a = doe::analyze(x, y, factors, terms, options);
   if (!o.saveModel.empty())
     writeFileAtomically(o.saveModel, modelJson(doe::responseModel(a, o.response, y)).dump(2) + "\n");
@@ -164,7 +170,11 @@ void addAnalyzeCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--levels", o->levels, "CSV factor,low,high giving the coding (default: each column's min and max)")
       ->check(CLI::ExistingFile);
-  sub->add_flag("--no-intercept", o->noIntercept, "fit without an intercept");
+  auto* noIntercept = sub->add_flag("--no-intercept", o->noIntercept,
+                                    "fit without an intercept, through the origin of the actual units (R's y ~ x - 1)");
+  sub->add_flag("--no-intercept-coded", o->noInterceptCoded,
+                "fit without an intercept in coded units, through the design centre")
+      ->excludes(noIntercept);
   sub->add_flag("--no-curvature", o->noCurvature, "pool centre points of a two-level design into the fit");
   sub->add_option("--save-model", o->saveModel, "write the fitted model as JSON for 'repose optimize'");
   sub->add_flag("--json", o->json, "print JSON");

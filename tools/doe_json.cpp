@@ -63,6 +63,12 @@ nlohmann::json analysisJson(const doe::Analysis& a) {
                             {"ss", jsonNumber(e.ss)},
                             {"contribution_pct", jsonNumber(e.contributionPct)}});
   j["curvature_tested"] = a.curvatureTested;
+  if (a.fittedInActualUnits)
+    j["no_intercept_origin"] = "actual";
+  else if (!a.terms.hasIntercept())
+    j["no_intercept_origin"] = "coded";
+  else
+    j["no_intercept_origin"] = nullptr;
   return j;
 }
 

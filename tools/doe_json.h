@@ -15,7 +15,7 @@ namespace repose::cli {
 nlohmann::json jsonNumber(double v);
 
 /// {"coefficients": [...], "coefficients_actual": [...], "anova": [...], "fit": {...}, "effects": [...],
-///  "factors": [...], "curvature_tested": bool}.
+///  "factors": [...], "curvature_tested": bool, "no_intercept_origin": null, "actual" or "coded"}.
 nlohmann::json analysisJson(const doe::Analysis& a);
 
 /// The model file: {"format": "repose-response-model", "version": 1, "response", "factors":

@@ -80,6 +80,56 @@ double binomial(int n, int k) {
   return c;
 }
 
+// Substitutes v_f = (an affine function of u_f) into a polynomial in v: `weight(f, q, e)` is the
+// coefficient of u_f^e in v_f^q. Returns T with b_u = T b_v and fills `uTerms` (the polynomial's
+// own terms first, then the monomials the expansion adds, an intercept moved to the front).
+template <class Weight>
+Eigen::MatrixXd substitute(const ModelTerms& vTerms, std::size_t factorCount, ModelTerms& uTerms, Weight weight) {
+  const auto p = vTerms.terms.size();
+  const auto k = vTerms.factors.size();
+  if (factorCount != k)
+    throw std::invalid_argument("the coding has " + std::to_string(factorCount) + " factors, the model " +
+                                std::to_string(k));
+  uTerms = ModelTerms{vTerms.factors, vTerms.terms};
+  std::vector<Eigen::RowVectorXd> rows(p, Eigen::RowVectorXd::Zero(static_cast<Eigen::Index>(p)));
+  for (std::size_t j = 0; j < p; ++j) {
+    // Π_f v_f^q_f, expanded one factor at a time.
+    std::map<std::vector<int>, double> monomials{{std::vector<int>(k, 0), 1.0}};
+    for (std::size_t f = 0; f < k; ++f) {
+      const int q = vTerms.terms[j].powers[f];
+      if (q == 0) continue;
+      std::map<std::vector<int>, double> next;
+      for (const auto& [powers, w] : monomials)
+        for (int e = 0; e <= q; ++e) {
+          auto raised = powers;
+          raised[f] += e;
+          next[raised] += w * weight(f, q, e);
+        }
+      monomials = std::move(next);
+    }
+    for (const auto& [powers, w] : monomials) {
+      int idx = uTerms.find(Term{powers});
+      if (idx < 0) {
+        uTerms.terms.push_back(Term{powers});
+        rows.push_back(Eigen::RowVectorXd::Zero(static_cast<Eigen::Index>(p)));
+        idx = static_cast<int>(uTerms.terms.size()) - 1;
+      }
+      rows[static_cast<std::size_t>(idx)](static_cast<Eigen::Index>(j)) += w;
+    }
+  }
+  // A polynomial without an intercept can gain one in the other units: keep it first.
+  for (std::size_t i = 1; i < uTerms.terms.size(); ++i)
+    if (uTerms.terms[i].isIntercept()) {
+      std::rotate(uTerms.terms.begin(), uTerms.terms.begin() + static_cast<std::ptrdiff_t>(i),
+                  uTerms.terms.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+      std::rotate(rows.begin(), rows.begin() + static_cast<std::ptrdiff_t>(i),
+                  rows.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+    }
+  Eigen::MatrixXd T(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(p));
+  for (std::size_t i = 0; i < rows.size(); ++i) T.row(static_cast<Eigen::Index>(i)) = rows[i];
+  return T;
+}
+
 }  // namespace
 
 std::vector<Factor> factorsFromRuns(const std::vector<std::string>& names, const Matrix& actual) {
@@ -101,48 +151,18 @@ std::vector<Factor> factorsFromRuns(const std::vector<std::string>& names, const
 
 Eigen::MatrixXd codedToActual(const ModelTerms& codedTerms, const std::vector<Factor>& factors,
                               ModelTerms& actualTerms) {
-  const auto p = codedTerms.terms.size();
-  const auto k = codedTerms.factors.size();
-  if (factors.size() != k) throw std::invalid_argument("codedToActual: factor count differs from the model's");
-  actualTerms = ModelTerms{codedTerms.factors, codedTerms.terms};
-  std::vector<Eigen::RowVectorXd> rows(p, Eigen::RowVectorXd::Zero(static_cast<Eigen::Index>(p)));
-  for (std::size_t j = 0; j < p; ++j) {
-    // Π_f ((a_f − c_f)/h_f)^q_f, expanded one factor at a time.
-    std::map<std::vector<int>, double> monomials{{std::vector<int>(k, 0), 1.0}};
-    for (std::size_t f = 0; f < k; ++f) {
-      const int q = codedTerms.terms[j].powers[f];
-      if (q == 0) continue;
-      const double c = factors[f].centre(), h = factors[f].halfWidth();
-      std::map<std::vector<int>, double> next;
-      for (const auto& [powers, w] : monomials)
-        for (int e = 0; e <= q; ++e) {
-          auto raised = powers;
-          raised[f] += e;
-          next[raised] += w * binomial(q, e) * std::pow(-c, q - e) / std::pow(h, q);
-        }
-      monomials = std::move(next);
-    }
-    for (const auto& [powers, w] : monomials) {
-      int idx = actualTerms.find(Term{powers});
-      if (idx < 0) {
-        actualTerms.terms.push_back(Term{powers});
-        rows.push_back(Eigen::RowVectorXd::Zero(static_cast<Eigen::Index>(p)));
-        idx = static_cast<int>(actualTerms.terms.size()) - 1;
-      }
-      rows[static_cast<std::size_t>(idx)](static_cast<Eigen::Index>(j)) += w;
-    }
-  }
-  // A coded model without an intercept can gain one in actual units: keep it first.
-  for (std::size_t i = 1; i < actualTerms.terms.size(); ++i)
-    if (actualTerms.terms[i].isIntercept()) {
-      std::rotate(actualTerms.terms.begin(), actualTerms.terms.begin() + static_cast<std::ptrdiff_t>(i),
-                  actualTerms.terms.begin() + static_cast<std::ptrdiff_t>(i) + 1);
-      std::rotate(rows.begin(), rows.begin() + static_cast<std::ptrdiff_t>(i),
-                  rows.begin() + static_cast<std::ptrdiff_t>(i) + 1);
-    }
-  Eigen::MatrixXd T(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(p));
-  for (std::size_t i = 0; i < rows.size(); ++i) T.row(static_cast<Eigen::Index>(i)) = rows[i];
-  return T;
+  // x = (a − c)/h: x^q = Σ_e C(q, e) a^e (−c)^(q−e) / h^q.
+  return substitute(codedTerms, factors.size(), actualTerms, [&](std::size_t f, int q, int e) {
+    return binomial(q, e) * std::pow(-factors[f].centre(), q - e) / std::pow(factors[f].halfWidth(), q);
+  });
+}
+
+Eigen::MatrixXd actualToCoded(const ModelTerms& actualTerms, const std::vector<Factor>& factors,
+                              ModelTerms& codedTerms) {
+  // a = c + h x: a^q = Σ_e C(q, e) (h x)^e c^(q−e).
+  return substitute(actualTerms, factors.size(), codedTerms, [&](std::size_t f, int q, int e) {
+    return binomial(q, e) * std::pow(factors[f].centre(), q - e) * std::pow(factors[f].halfWidth(), e);
+  });
 }
 
 double predictAtActual(const std::vector<Factor>& factors, const ModelTerms& terms, const Eigen::VectorXd& coded,
@@ -185,6 +205,9 @@ Analysis analyze(const Matrix& actual, const std::vector<double>& y, const std::
 
   const Matrix coded = encode(actual, factors);
   const bool intercept = terms.hasIntercept();
+  // Through the actual origin the model is a polynomial of its own terms in actual units only.
+  const bool inActualUnits = !intercept && options.origin == Origin::actual;
+  const Matrix& runs = inActualUnits ? actual : coded;
   double mean = 0;
   for (double v : y) mean += v;
   mean /= static_cast<double>(n);
@@ -192,7 +215,7 @@ Analysis analyze(const Matrix& actual, const std::vector<double>& y, const std::
   for (double v : y) sst += intercept ? (v - mean) * (v - mean) : v * v;
 
   // Plain fit first: its AliasError names the model's own terms.
-  Fit fit = fitLeastSquares(terms, coded, y, options.fit);
+  Fit fit = fitLeastSquares(terms, runs, y, options.fit);
 
   bool pureQuadratic = false;
   for (const auto& t : terms.terms)
@@ -202,7 +225,7 @@ Analysis analyze(const Matrix& actual, const std::vector<double>& y, const std::
   const bool twoLevel = isTwoLevel(coded);
   const bool curvature = options.curvature && twoLevel && centres > 0 && centres < n && !pureQuadratic && intercept;
   ModelTerms fitTerms = terms;
-  Matrix fitX = coded;
+  Matrix fitX = runs;
   if (curvature) {
     // Centre-point indicator as an extra column: the model is then estimated from the factorial
     // runs and the centre points' departure from it is the curvature SS (Design-Expert).
@@ -221,28 +244,41 @@ Analysis analyze(const Matrix& actual, const std::vector<double>& y, const std::
   const Eigen::MatrixXd& C = fit.unscaledCovariance;
   const Eigen::MatrixXd X = modelMatrix(fitTerms, fitX);
 
+  const auto pi = static_cast<Eigen::Index>(p);
+  const Eigen::VectorXd b = fit.coefficients.head(pi);
+  const Eigen::MatrixXd covB = mse * C.topLeftCorner(pi, pi);
   Analysis a;
   a.factors = factors;
-  a.terms = terms;
-  a.coded = fit.coefficients.head(static_cast<Eigen::Index>(p));
-  a.codedCovariance = mse * C.topLeftCorner(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(p));
+  a.fittedInActualUnits = inActualUnits;
+  Eigen::MatrixXd covActual;
+  if (inActualUnits) {
+    a.actualTerms = terms;
+    a.actual = b;
+    covActual = covB;
+    const Eigen::MatrixXd T = actualToCoded(terms, factors, a.terms);
+    a.coded = T * b;
+    a.codedCovariance = T * covB * T.transpose();
+  } else {
+    a.terms = terms;
+    a.coded = b;
+    a.codedCovariance = covB;
+    const Eigen::MatrixXd T = codedToActual(terms, factors, a.actualTerms);
+    a.actual = T * b;
+    covActual = T * covB * T.transpose();
+  }
   a.curvatureTested = curvature;
   for (std::size_t i = 0; i < n; ++i) {
     a.fitted.push_back(fit.fitted(static_cast<Eigen::Index>(i)));
     a.residuals.push_back(fit.residuals(static_cast<Eigen::Index>(i)));
   }
 
-  for (std::size_t i = 0; i < p; ++i) {
+  for (std::size_t i = 0; i < a.terms.terms.size(); ++i) {
     const auto j = static_cast<Eigen::Index>(i);
     double vif = kNaN;
     if (intercept && !terms.terms[i].isIntercept())
       vif = C(j, j) * (X.col(j).array() - X.col(j).mean()).square().sum();  // = 1/(1 − R_j²)
-    a.coefficients.push_back(coefficientRow(terms.name(i), a.coded(j), mse * C(j, j), dfResD, vif));
+    a.coefficients.push_back(coefficientRow(a.terms.name(i), a.coded(j), a.codedCovariance(j, j), dfResD, vif));
   }
-
-  const Eigen::MatrixXd T = codedToActual(terms, factors, a.actualTerms);
-  a.actual = T * a.coded;
-  const Eigen::MatrixXd covActual = T * a.codedCovariance * T.transpose();
   for (std::size_t i = 0; i < a.actualTerms.terms.size(); ++i) {
     const auto j = static_cast<Eigen::Index>(i);
     a.coefficientsActual.push_back(coefficientRow(a.actualTerms.name(i), a.actual(j), covActual(j, j), dfResD, kNaN));
@@ -306,7 +342,7 @@ Analysis analyze(const Matrix& actual, const std::vector<double>& y, const std::
   const auto [fMin, fMax] = std::minmax_element(a.fitted.begin(), a.fitted.end());
   s.adeqPrecision = (*fMax - *fMin) / std::sqrt(static_cast<double>(p) * mse / static_cast<double>(n));
 
-  if (twoLevel)
+  if (twoLevel && !inActualUnits)
     for (std::size_t i = 0; i < p; ++i) {
       const auto& t = terms.terms[i];
       if (t.isIntercept() || std::any_of(t.powers.begin(), t.powers.end(), [](int q) { return q > 1; })) continue;

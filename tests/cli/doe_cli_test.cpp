@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -23,6 +25,20 @@ std::filesystem::path scratch(const std::string& name) {
 void writeText(const std::filesystem::path& p, const std::string& text) {
   std::ofstream out(p);
   out << text;
+}
+
+const nlohmann::json& referenceCase(const std::string& id) {
+  static const nlohmann::json cases = [] {
+    std::ifstream in(std::string(REPOSE_TEST_DATA_DIR) + "/reference/reference_cases.json");
+    return nlohmann::json::parse(in)["cases"];
+  }();
+  for (const auto& c : cases)
+    if (c["id"] == id) return c;
+  throw std::runtime_error("no reference case " + id);
+}
+
+double relativeError(double x, double certified) {
+  return std::abs(x - certified) / std::abs(certified);
 }
 
 }  // namespace
@@ -211,4 +227,59 @@ TEST_CASE("repose analyze: bad cells, constant responses, too few runs and alias
   r = runRepose("analyze " + few.string() + " --response y --model A+Q");
   CHECK(r.exitCode == 2);
   CHECK(r.err.find("unknown factor 'Q'") != std::string::npos);
+}
+
+TEST_CASE("repose analyze --no-intercept fits through the actual origin: NIST StRD NoInt1 and NoInt2 certified") {
+  for (const char* id : {"nist_lls_noint1", "nist_lls_noint2"}) {
+    INFO(std::string(id));
+    const auto& c = referenceCase(id);
+    std::ostringstream csv;
+    csv.precision(17);
+    csv << "x,y\n";
+    for (std::size_t i = 0; i < c["inputs"]["y"].size(); ++i)
+      csv << c["inputs"]["x"][i][0].get<double>() << ',' << c["inputs"]["y"][i].get<double>() << '\n';
+    const auto data = scratch(std::string(id) + ".csv");
+    writeText(data, csv.str());
+    const auto r = runRepose("analyze " + data.string() + " --response y --factors x --no-intercept --json");
+    REQUIRE(r.exitCode == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    const auto& ex = c["expected"];
+    CHECK(j["no_intercept_origin"] == "actual");
+    REQUIRE(j["coefficients_actual"].size() == 1);
+    const auto& b = j["coefficients_actual"][0];
+    CHECK(b["term"] == "x");
+    // NIST certifies 15 digits; 1e-14 leaves one for the arithmetic.
+    CHECK(relativeError(b["estimate"], ex["coef"][0]) < 1e-14);
+    CHECK(relativeError(b["std_error"], ex["se"][0]) < 1e-14);
+    CHECK(relativeError(j["fit"]["residual_sd"], ex["resid_sd"]) < 1e-14);
+    CHECK(relativeError(j["fit"]["r2"], ex["r_squared"]) < 1e-14);
+    CHECK(relativeError(j["anova"][0]["ss"], ex["anova"]["reg_SS"]) < 1e-14);
+    CHECK(relativeError(j["anova"][0]["F"], ex["anova"]["F"]) < 1e-14);
+  }
+  const auto plain =
+      runRepose("analyze " + scratch("nist_lls_noint1.csv").string() + " --response y --factors x --no-intercept");
+  REQUIRE(plain.exitCode == 0);
+  CHECK(plain.out.find("no intercept: through the origin of the actual units") != std::string::npos);
+  CHECK(plain.out.find("ANOVA (partial sums of squares, actual units)") != std::string::npos);
+  CHECK(plain.out.find("y = 2.07438*x\n") != std::string::npos);
+}
+
+TEST_CASE("repose analyze --no-intercept-coded fits through the design centre, and says so") {
+  // NoInt1 is y = 135 + 5 x_coded: through the coded origin the slope is 5 and y = x - 65.
+  const auto data = scratch("noint1_coded.csv");
+  std::string csv = "x,y\n";
+  for (int i = 0; i <= 10; ++i) csv += std::to_string(60 + i) + "," + std::to_string(130 + i) + "\n";
+  writeText(data, csv);
+  const auto r = runRepose("analyze " + data.string() + " --response y --factors x --no-intercept-coded --json");
+  REQUIRE(r.exitCode == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["no_intercept_origin"] == "coded");
+  REQUIRE(j["coefficients"].size() == 1);
+  CHECK(j["coefficients"][0]["estimate"].get<double>() == doctest::Approx(5).epsilon(1e-13));
+  REQUIRE(j["coefficients_actual"].size() == 2);
+  CHECK(j["coefficients_actual"][0]["term"] == "Intercept");
+  CHECK(j["coefficients_actual"][0]["estimate"].get<double>() == doctest::Approx(-65).epsilon(1e-13));
+  const auto both = runRepose("analyze " + data.string() + " --response y --no-intercept --no-intercept-coded");
+  CHECK(both.exitCode == 2);
+  CHECK(both.err == "repose: error: --no-intercept excludes --no-intercept-coded\n");
 }

@@ -54,21 +54,34 @@ struct EffectRow {
   double contributionPct = 0;  ///< 100 · ss / corrected total SS [%]
 };
 
+/// Where a model without an intercept is zero.
+enum class Origin {
+  actual,  ///< at every factor = 0 in actual units: R's y ~ x - 1, NIST StRD NoInt1 and NoInt2
+  coded,   ///< at the design centre, every coded factor = 0
+};
+
 struct AnalysisOptions {
   /// In a two-level design with centre points, test curvature with a separate centre-point
   /// term (Design-Expert's default): the model is then estimated from the factorial runs.
   bool curvature = true;
+  /// For a model without an intercept: the point it passes through. Through the actual origin
+  /// the model is fitted on the actual runs; in coded units it gains an intercept.
+  Origin origin = Origin::actual;
   FitOptions fit;
 };
 
 /// A response-surface analysis: the fit in coded units with Design-Expert's tables.
 struct Analysis {
-  std::vector<Factor> factors;                     ///< coding used (low ↦ −1, high ↦ +1)
-  ModelTerms terms;                                ///< the model, in coded units
-  Eigen::VectorXd coded;                           ///< coefficients in coded units, one per term
-  Eigen::MatrixXd codedCovariance;                 ///< Cov(coded) = MSE · (XᵀX)⁻¹
-  ModelTerms actualTerms;                          ///< the same polynomial expanded in actual units
-  Eigen::VectorXd actual;                          ///< its coefficients
+  std::vector<Factor> factors;      ///< coding used (low ↦ −1, high ↦ +1)
+  ModelTerms terms;                 ///< the model, in coded units
+  Eigen::VectorXd coded;            ///< coefficients in coded units, one per term
+  Eigen::MatrixXd codedCovariance;  ///< Cov(coded) = MSE · (XᵀX)⁻¹
+  ModelTerms actualTerms;           ///< the same polynomial expanded in actual units
+  Eigen::VectorXd actual;           ///< its coefficients
+  /// The model has no intercept and passes through the actual origin: it was fitted in actual
+  /// units (`actualTerms` are the model's terms), and `terms` is its expansion in coded units,
+  /// which has the intercept the model lacks in actual units.
+  bool fittedInActualUnits = false;
   bool curvatureTested = false;                    ///< a centre-point curvature term was added
   std::vector<CoefficientRow> coefficients;        ///< coded units
   std::vector<CoefficientRow> coefficientsActual;  ///< actual units
@@ -102,8 +115,13 @@ double predictAtActual(const std::vector<Factor>& factors, const ModelTerms& ter
 
 /// Re-expresses a polynomial in coded units as one in actual units (x = (a − centre)/half-width,
 /// expanded binomially). Returns the transform T with b_actual = T b_coded and fills `actualTerms`
-/// (the model's own terms first, then any monomial the expansion adds).
+/// (the model's own terms first, then any monomial the expansion adds; an intercept first).
 Eigen::MatrixXd codedToActual(const ModelTerms& codedTerms, const std::vector<Factor>& factors,
                               ModelTerms& actualTerms);
+
+/// The inverse: a polynomial in actual units as one in coded units (a = centre + half-width · x),
+/// b_coded = T b_actual, `codedTerms` filled as codedToActual fills `actualTerms`.
+Eigen::MatrixXd actualToCoded(const ModelTerms& actualTerms, const std::vector<Factor>& factors,
+                              ModelTerms& codedTerms);
 
 }  // namespace doe
