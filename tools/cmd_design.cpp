@@ -1,3 +1,4 @@
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -58,16 +59,21 @@ doe::CcdOptions ccdOptions(const DesignOptions& o) {
     throw UsageError("--ccd-type: '" + o.ccdType + "' is not one of circumscribed, inscribed, face");
   if (o.alpha == "rotatable")
     c.alpha = doe::CcdAlpha::rotatable;
-  else if (o.alpha == "orthogonal")
-    c.alpha = doe::CcdAlpha::orthogonal;
+  else if (o.alpha == "orthogonal" || o.alpha == "orthogonal-blocking")  // "orthogonal": R rsm's, pyDOE3's name
+    c.alpha = doe::CcdAlpha::orthogonalBlocking;
+  else if (o.alpha == "orthogonal-quadratic")
+    c.alpha = doe::CcdAlpha::orthogonalQuadratic;
   else {
     c.alpha = doe::CcdAlpha::value;
     try {
       std::size_t used = 0;
       c.alphaValue = std::stod(o.alpha, &used);
-      if (used != o.alpha.size() || !(c.alphaValue > 0)) throw std::invalid_argument("");
+      if (used != o.alpha.size() || !(c.alphaValue > 0) || !std::isfinite(c.alphaValue))
+        throw std::invalid_argument("");
     } catch (const std::exception&) {
-      throw UsageError("--alpha: '" + o.alpha + "' is not rotatable, orthogonal or a positive number");
+      throw UsageError("--alpha: '" + o.alpha +
+                       "' is not rotatable, orthogonal-blocking (orthogonal), orthogonal-quadratic or a positive "
+                       "number");
     }
   }
   c.cubeCentres = o.center;
@@ -194,7 +200,11 @@ void addDesignCommand(CLI::App& app) {
   sub->add_flag("--three-level", o->threeLevel, "ff: 3^k instead of 2^k");
   sub->add_option("--generators", o->generators, "frac: generators such as D=ABC,E=-AB")->delimiter(',');
   sub->add_option("--ccd-type", o->ccdType, "ccd: circumscribed, inscribed or face")->capture_default_str();
-  sub->add_option("--alpha", o->alpha, "ccd: rotatable, orthogonal or a value")->capture_default_str();
+  sub->add_option("--alpha", o->alpha,
+                  "ccd: rotatable; orthogonal-blocking (also 'orthogonal', as R rsm and pyDOE3 name it): the cube "
+                  "and the axial points are orthogonal blocks; orthogonal-quadratic: the square columns are "
+                  "uncorrelated; or a value")
+      ->capture_default_str();
   sub->add_option("--levels", o->levels, "CSV factor,low,high: print actual settings instead of coded")
       ->check(CLI::ExistingFile);
   sub->add_option("--start", o->start, "steepest: first point (actual units), one value per factor")->delimiter(',');

@@ -283,3 +283,28 @@ TEST_CASE("repose analyze --no-intercept-coded fits through the design centre, a
   CHECK(both.exitCode == 2);
   CHECK(both.err == "repose: error: --no-intercept excludes --no-intercept-coded\n");
 }
+
+TEST_CASE(
+    "repose design ccd --alpha: orthogonal-blocking is rsm's and pyDOE3's orthogonal, orthogonal-quadratic dexpy's") {
+  // Axial run 1 of k = 3 and k = 4 with 4 + 4 centre points (tests/data/designs).
+  auto axial = [](const std::string& alpha, int k) {
+    const auto r =
+        runRepose("design ccd -k " + std::to_string(k) + " --center 4 --axial-center 4 --json --alpha " + alpha);
+    REQUIRE(r.exitCode == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    return -j["runs"][(1 << k) + 4]["coded"][0].get<double>();
+  };
+  CHECK(axial("orthogonal-blocking", 3) == doctest::Approx(1.8257418583505536).epsilon(1e-12));
+  CHECK(axial("orthogonal-blocking", 4) == doctest::Approx(2.1908902300206647).epsilon(1e-12));
+  CHECK(axial("orthogonal", 3) == doctest::Approx(1.8257418583505536).epsilon(1e-12));
+  CHECK(axial("orthogonal-quadratic", 3) == doctest::Approx(1.622729053388396).epsilon(1e-12));
+  CHECK(axial("orthogonal-quadratic", 4) == doctest::Approx(1.8203594422489096).epsilon(1e-12));
+  const auto help = runRepose("design --help");
+  CHECK(help.out.find("orthogonal-blocking (also 'orthogonal', as R rsm and pyDOE3 name it)") != std::string::npos);
+  CHECK(help.out.find("orthogonal-quadratic") != std::string::npos);
+  const auto bad = runRepose("design ccd -k 3 --alpha orthogonality");
+  CHECK(bad.exitCode == 2);
+  CHECK(bad.err ==
+        "repose: error: --alpha: 'orthogonality' is not rotatable, orthogonal-blocking (orthogonal), "
+        "orthogonal-quadratic or a positive number\n");
+}

@@ -70,7 +70,8 @@ TEST_CASE("Box-Behnken designs: rsm's k = 3 layout and the published run counts 
   CHECK_THROWS_AS(doe::boxBehnken(8), std::invalid_argument);
 }
 
-TEST_CASE("central composite designs: rsm's rotatable k = 2 layout, orthogonal alpha, inscribed and face-centred") {
+TEST_CASE(
+    "central composite designs: rsm's rotatable k = 2 layout, orthogonal-quadratic alpha, inscribed and face-centred") {
   const auto& ref = doe_test::referenceCase("ccd_rsm_k2_rotatable_n0_4_4")["expected"]["matrix"];
   const auto d = doe::centralComposite(2, {.cubeCentres = 4, .axialCentres = 4});
   const auto expected = ref.get<doe::Matrix>();
@@ -78,9 +79,9 @@ TEST_CASE("central composite designs: rsm's rotatable k = 2 layout, orthogonal a
   for (std::size_t r = 0; r < d.size(); ++r)
     for (std::size_t c = 0; c < 2; ++c) CHECK(d[r][c] == doctest::Approx(expected[r][c]).epsilon(1e-12));
 
-  // Orthogonal α makes the centred square columns uncorrelated.
+  // Orthogonal-quadratic α makes the centred square columns uncorrelated.
   for (std::size_t k : {2, 3, 4}) {
-    const doe::CcdOptions o{.alpha = doe::CcdAlpha::orthogonal, .cubeCentres = 2, .axialCentres = 1};
+    const doe::CcdOptions o{.alpha = doe::CcdAlpha::orthogonalQuadratic, .cubeCentres = 2, .axialCentres = 1};
     const auto ccd = doe::centralComposite(k, o);
     const double n = static_cast<double>(ccd.size());
     double m0 = 0, m1 = 0, cross = 0;
@@ -91,7 +92,7 @@ TEST_CASE("central composite designs: rsm's rotatable k = 2 layout, orthogonal a
     for (const auto& r : ccd) cross += (r[0] * r[0] - m0) * (r[1] * r[1] - m1);
     CHECK(std::abs(cross) < 1e-12);
   }
-  CHECK(doe::ccdAlpha(2, {.alpha = doe::CcdAlpha::orthogonal, .cubeCentres = 1}) == doctest::Approx(1.0));
+  CHECK(doe::ccdAlpha(2, {.alpha = doe::CcdAlpha::orthogonalQuadratic, .cubeCentres = 1}) == doctest::Approx(1.0));
   CHECK(doe::ccdAlpha(3, {}) == doctest::Approx(std::pow(8.0, 0.25)));
 
   const auto cci = doe::centralComposite(3, {.type = doe::CcdType::inscribed});

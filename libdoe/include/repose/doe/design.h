@@ -36,9 +36,14 @@ enum class CcdType {
 };
 
 enum class CcdAlpha {
-  rotatable,   ///< α = (2^k)^(1/4): prediction variance depends on the distance only
-  orthogonal,  ///< α = (F (√(F + 2k + n0) − √F)² / 4)^(1/4): uncorrelated quadratic terms (Myers)
-  value,       ///< the given α
+  rotatable,  ///< α = (2^k)^(1/4): prediction variance depends on the distance only
+  /// α = √(k (1 + n0a/(2k)) / (1 + n0c/2^k)): the cube and the axial block, each with its centre
+  /// points, are orthogonal blocks (Box & Hunter 1957), what R rsm and pyDOE3 call "orthogonal"
+  orthogonalBlocking,
+  /// α = (F (√(F + 2k + n0) − √F)² / 4)^(1/4), F = 2^k, n0 all centre points: the centred square
+  /// columns are uncorrelated (Myers, Montgomery & Anderson-Cook), what dexpy calls "orthogonal"
+  orthogonalQuadratic,
+  value,  ///< the given α
 };
 
 struct CcdOptions {
