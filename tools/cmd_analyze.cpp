@@ -125,15 +125,32 @@ nlohmann::json canonicalJson(const doe::Analysis& a) {
   }
 }
 
+// 1, 2, ..., n in row order: a run number that was not named run or std (Excel's "No." or
+// "Index"). Such a column is not refused, only flagged: a factor set to 1..n by design is possible.
+bool isRunIndex(const std::vector<double>& column) {
+  if (column.size() < 3) return false;
+  for (std::size_t r = 0; r < column.size(); ++r)
+    if (column[r] != static_cast<double>(r + 1)) return false;
+  return true;
+}
+
 void runAnalyze(AnalyzeOptions o) {
   const auto table = CsvTable::read(o.data);
   const auto y = table.numbers(o.response);
-  if (o.factors.empty())
+  const bool defaultFactors = o.factors.empty();
+  if (defaultFactors)
     for (const auto& c : table.columns())
       if (c != o.response && c != "run" && c != "std" && c != "Run" && c != "Std") o.factors.push_back(c);
   if (o.factors.empty()) throw UsageError("--factors: the data has no factor columns besides the response");
   std::vector<std::vector<double>> columns;
-  for (const auto& f : o.factors) columns.push_back(table.numbers(f));
+  std::vector<std::string> warnings;
+  for (const auto& f : o.factors) {
+    columns.push_back(table.numbers(f));
+    if (defaultFactors && isRunIndex(columns.back()))
+      warnings.push_back("column '" + f + "' is 1, 2, ..., " + std::to_string(columns.back().size()) +
+                         " in row order, a run index, and is fitted as a factor: name the factors with --factors");
+  }
+  for (const auto& w : warnings) std::cerr << "repose: warning: " << w << '\n';
   doe::Matrix x(y.size(), std::vector<double>(o.factors.size()));
   for (std::size_t r = 0; r < y.size(); ++r)
     for (std::size_t c = 0; c < o.factors.size(); ++c) x[r][c] = columns[c][r];
@@ -150,6 +167,7 @@ void runAnalyze(AnalyzeOptions o) {
     auto j = analysisJson(a);
     j["response"] = o.response;
     j["canonical"] = canonicalJson(a);
+    j["warnings"] = warnings;
     std::cout << j.dump(2) << '\n';
   } else {
     printHuman(o, a);

@@ -1,10 +1,12 @@
 #include "csv_table.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace repose::cli {
 
@@ -57,7 +59,9 @@ CsvTable CsvTable::read(const std::filesystem::path& file) {
 CsvTable CsvTable::parse(const std::string& text, const std::string& origin) {
   CsvTable t;
   t.origin_ = origin;
-  std::istringstream in(text);
+  // Excel's "CSV UTF-8" starts the file with a byte-order mark, which would open the first name.
+  constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+  std::istringstream in(text.starts_with(kUtf8Bom) ? text.substr(kUtf8Bom.size()) : text);
   std::string line;
   std::size_t lineNo = 0;
   while (std::getline(in, line)) {
@@ -101,6 +105,7 @@ double CsvTable::number(std::size_t row, std::size_t column) const {
   const double v = std::strtod(s.c_str(), &end);
   if (end != s.c_str() + s.size() || errno == ERANGE) throw std::runtime_error(where + ": not a number: '" + s + "'");
   if (v != v) throw std::runtime_error(where + ": NaN is not a value");
+  if (!std::isfinite(v)) throw std::runtime_error(where + ": '" + s + "' is not a finite value");
   return v;
 }
 

@@ -7,8 +7,8 @@
 namespace repose::cli {
 
 /// A CSV file read as text: a header row of column names and data rows. Cells are trimmed;
-/// quoted cells ("a,b") are supported. Errors name the file, the row (1-based, header = 1)
-/// and the column.
+/// quoted cells ("a,b") are supported; a UTF-8 byte-order mark before the header is skipped.
+/// Errors name the file, the row (1-based, header = 1) and the column.
 class CsvTable {
  public:
   /// Reads a file. Throws std::runtime_error if it cannot be read, is empty, or a row has more
@@ -25,7 +25,8 @@ class CsvTable {
   std::size_t columnIndex(const std::string& name) const;
   bool hasColumn(const std::string& name) const;
 
-  /// Every cell of a column as a number; an empty or non-numeric cell is an error naming it.
+  /// Every cell of a column as a number; an empty, non-numeric or non-finite (NaN, inf) cell is an
+  /// error naming it.
   std::vector<double> numbers(const std::string& column) const;
   /// The non-empty cells of a column as numbers (samples of different lengths side by side).
   std::vector<double> nonEmptyNumbers(const std::string& column) const;

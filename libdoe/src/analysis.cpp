@@ -198,6 +198,14 @@ Analysis analyze(const Matrix& actual, const std::vector<double>& y, const std::
   if (n < p)
     throw std::invalid_argument(std::to_string(n) + " runs cannot fit " + std::to_string(p) +
                                 " model terms (need at least " + std::to_string(p) + " runs)");
+  for (std::size_t r = 0; r < n; ++r) {
+    if (!std::isfinite(y[r]))
+      throw std::invalid_argument("response of run " + std::to_string(r + 1) + " is not finite");
+    for (std::size_t f = 0; f < actual[r].size(); ++f)
+      if (!std::isfinite(actual[r][f]))
+        throw std::invalid_argument("factor '" + factors.at(f).name + "' of run " + std::to_string(r + 1) +
+                                    " is not finite");
+  }
   const auto [yMin, yMax] = std::minmax_element(y.begin(), y.end());
   if (n > 0 && *yMin == *yMax)
     throw std::invalid_argument("the response is constant (" + std::to_string(*yMin) +

@@ -42,3 +42,20 @@ TEST_CASE("atomic file write replaces the whole file and leaves no temporary") {
   CHECK(entries == 1);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("CSV table skips the UTF-8 byte-order mark of Excel's \"CSV UTF-8\" and refuses infinite cells") {
+  const auto t = CsvTable::parse("\xEF\xBB\xBFstd,run,A\n1,1,0.2\n2,2,-inf\n", "excel.csv");
+  CHECK(t.columns() == std::vector<std::string>{"std", "run", "A"});
+  CHECK(t.hasColumn("std"));
+  CHECK_THROWS_WITH_AS(t.numbers("A"), "excel.csv: row 3, column 'A': '-inf' is not a finite value",
+                       std::runtime_error);
+  const auto inf = CsvTable::parse("y\n1\ninf\n", "inf.csv");
+  CHECK_THROWS_WITH_AS(inf.numbers("y"), "inf.csv: row 3, column 'y': 'inf' is not a finite value", std::runtime_error);
+  // A mark inside the text is data, not a byte-order mark.
+  CHECK(CsvTable::parse("A,\xEF\xBB\xBF"
+                        "B\n1,2\n",
+                        "mid.csv")
+            .columns()[1] ==
+        "\xEF\xBB\xBF"
+        "B");
+}

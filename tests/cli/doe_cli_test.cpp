@@ -27,6 +27,12 @@ void writeText(const std::filesystem::path& p, const std::string& text) {
   out << text;
 }
 
+// The usability review's 11-run design in A and B with its run columns (a face-centred CCD).
+const std::string kCcdResponses =
+    "std,run,A,B,angle\n1,1,0.2,0.0,10.586\n2,2,0.6,0.0,16.235\n3,3,0.2,0.2,22.62\n4,4,0.6,0.2,28.771\n"
+    "5,5,0.4,0.1,20.872\n6,6,0.4,0.1,21.209\n7,7,0.4,0.1,20.893\n8,8,0.2,0.1,16.969\n9,9,0.6,0.1,23.46\n"
+    "10,10,0.4,0.0,13.84\n11,11,0.4,0.2,26.764\n";
+
 const nlohmann::json& referenceCase(const std::string& id) {
   static const nlohmann::json cases = [] {
     std::ifstream in(std::string(REPOSE_TEST_DATA_DIR) + "/reference/reference_cases.json");
@@ -307,4 +313,49 @@ TEST_CASE(
   CHECK(bad.err ==
         "repose: error: --alpha: 'orthogonality' is not rotatable, orthogonal-blocking (orthogonal), "
         "orthogonal-quadratic or a positive number\n");
+}
+
+TEST_CASE("repose analyze reads Excel's CSV UTF-8: the byte-order mark is not part of the first name") {
+  const auto plain = scratch("plain.csv"), bom = scratch("bom.csv");
+  writeText(plain, kCcdResponses);
+  writeText(bom, "\xEF\xBB\xBF" + kCcdResponses);
+  const auto a = runRepose("analyze " + plain.string() + " --response angle --model quadratic --json");
+  const auto b = runRepose("analyze " + bom.string() + " --response angle --model quadratic --json");
+  REQUIRE(b.exitCode == 0);
+  CHECK(b.err.empty());
+  const auto j = nlohmann::json::parse(b.out);
+  CHECK(j["fit"]["p"] == 6);  // A and B only: std and run are not factors
+  CHECK(j["factors"].size() == 2);
+  CHECK(b.out == a.out);
+}
+
+TEST_CASE("repose analyze warns when a default factor column is a run index 1..n") {
+  // The review's data with its std column renamed: it would be fitted as a third factor.
+  std::string text = kCcdResponses;
+  text.replace(0, 3, "idx");
+  const auto data = scratch("indexed.csv");
+  writeText(data, text);
+  const auto r = runRepose("analyze " + data.string() + " --response angle --json");
+  REQUIRE(r.exitCode == 0);
+  const std::string warning =
+      "column 'idx' is 1, 2, ..., 11 in row order, a run index, and is fitted as a factor: name the factors with "
+      "--factors";
+  CHECK(r.err == "repose: warning: " + warning + "\n");
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["warnings"] == std::vector<std::string>{warning});
+  const auto named = runRepose("analyze " + data.string() + " --response angle --factors A,B --json");
+  REQUIRE(named.exitCode == 0);
+  CHECK(named.err.empty());
+  CHECK(nlohmann::json::parse(named.out)["warnings"].empty());
+}
+
+TEST_CASE("repose analyze refuses an infinite value as it refuses NaN, naming the cell") {
+  std::string text = kCcdResponses;
+  text.replace(text.find("28.771"), 6, "inf");
+  const auto data = scratch("inf.csv");
+  writeText(data, text);
+  const auto r = runRepose("analyze " + data.string() + " --response angle --model quadratic");
+  CHECK(r.exitCode == 1);
+  CHECK(r.err == "repose: error: " + data.string() + ": row 5, column 'angle': 'inf' is not a finite value\n");
+  CHECK(r.out.empty());
 }
