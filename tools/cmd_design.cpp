@@ -1,3 +1,4 @@
+#include <cctype>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -38,6 +39,28 @@ struct DesignOptions {
   std::string output;
   bool json = false;
 };
+
+// Names become model terms and CSV headers: a letter, then letters, digits or '_'.
+bool isName(const std::string& s) {
+  if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+  for (char c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  return true;
+}
+
+void checkFactorNames(const DesignOptions& o) {
+  for (std::size_t i = 0; i < o.factors.size(); ++i) {
+    if (!isName(o.factors[i]))
+      throw UsageError("--factors: '" + o.factors[i] + "' is not a name (a letter, then letters, digits or _)");
+    for (std::size_t j = 0; j < i; ++j)
+      if (o.factors[j] == o.factors[i]) throw UsageError("--factors: '" + o.factors[i] + "' is named twice");
+  }
+  if (!o.factors.empty() && o.k != 0 && o.k != o.factors.size())
+    throw UsageError("-k " + std::to_string(o.k) + " disagrees with --factors, which names " +
+                     std::to_string(o.factors.size()) + ": give one of them");
+  if (o.factors.empty() && o.k > 26)
+    throw UsageError("-k " + std::to_string(o.k) + ": -k names at most 26 factors (A to Z); name more with --factors");
+}
 
 std::vector<std::string> factorNames(const DesignOptions& o, std::size_t needed) {
   if (!o.factors.empty()) return o.factors;
@@ -89,6 +112,7 @@ struct Built {
 };
 
 Built build(const DesignOptions& o) {
+  checkFactorNames(o);
   Built b;
   const std::size_t k = o.factors.empty() ? o.k : o.factors.size();
   if (o.type == "pb") {
@@ -145,8 +169,17 @@ std::string csvNumber(double v) {
   return s.str();
 }
 
+// The sizes come from the command line: a design too large to make is a usage error.
+Built buildWithinSize(const DesignOptions& o) {
+  try {
+    return build(o);
+  } catch (const doe::DesignTooLarge& e) {
+    throw UsageError("design " + o.type + ": " + e.what());
+  }
+}
+
 void runDesign(const DesignOptions& o) {
-  const Built b = build(o);
+  const Built b = buildWithinSize(o);
   const doe::Matrix& shown = b.actual.empty() ? b.coded : b.actual;
   const std::size_t n = shown.size();
   std::vector<std::size_t> order(n);
@@ -191,6 +224,8 @@ void runDesign(const DesignOptions& o) {
 void addDesignCommand(CLI::App& app) {
   auto o = std::make_shared<DesignOptions>();
   auto* sub = app.add_subcommand("design", "Generate an experimental design (CSV, coded or in actual units)");
+  sub->footer("A design has at most " + std::to_string(doe::kMaxDesignRuns) + " runs and " +
+              std::to_string(doe::kMaxDesignValues) + " values (runs x factors).");
   sub->add_option("type", o->type, "pb, ff, frac, bbd, ccd, lhs or steepest")->required();
   sub->add_option("--factors", o->factors, "factor names, e.g. A,B,C")->delimiter(',');
   sub->add_option("-k", o->k, "number of factors when --factors is not given (named A, B, ...)");

@@ -2,6 +2,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "design_size.h"
 #include "repose/doe/design.h"
 
 namespace doe {
@@ -36,6 +37,11 @@ double ccdAlpha(std::size_t k, const CcdOptions& o) {
 }
 
 Matrix centralComposite(std::size_t k, const CcdOptions& o) {
+  const double kd = static_cast<double>(k);
+  detail::requireDesignSize(
+      std::pow(2.0, kd) + 2 * kd + static_cast<double>(o.cubeCentres) + static_cast<double>(o.axialCentres), kd,
+      "a central composite design of " + std::to_string(k) + " factors and " + std::to_string(o.cubeCentres) + " + " +
+          std::to_string(o.axialCentres) + " centre points");
   const double alpha = ccdAlpha(k, o);
   // Inscribed: the same design shrunk by α so the axial points land on ±1.
   const double scale = o.type == CcdType::inscribed ? 1 / alpha : 1;

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "design_size.h"
 #include "repose/doe/design.h"
 
 namespace doe {
@@ -10,6 +11,9 @@ Matrix fullFactorial(std::size_t k, int levels) {
   if (levels != 2 && levels != 3)
     throw std::invalid_argument("factorial levels must be 2 or 3, got " + std::to_string(levels));
   const auto L = static_cast<std::size_t>(levels);
+  detail::requireDesignSize(
+      std::pow(static_cast<double>(L), static_cast<double>(k)), static_cast<double>(k),
+      "a " + std::to_string(levels) + "-level full factorial of " + std::to_string(k) + " factors");
   std::size_t runs = 1;
   for (std::size_t f = 0; f < k; ++f) runs *= L;
   Matrix m(runs, std::vector<double>(k));
@@ -31,6 +35,8 @@ Matrix fractionalFactorial(std::size_t k, const std::vector<std::string>& genera
     throw std::invalid_argument("fractional factorial: " + std::to_string(p) + " generators for " + std::to_string(k) +
                                 " factors leave no base factor");
   const std::size_t base = k - p;
+  detail::requireDesignSize(std::pow(2.0, static_cast<double>(base)), static_cast<double>(k),
+                            "a 2^(" + std::to_string(k) + "-" + std::to_string(p) + ") fractional factorial");
   Matrix m = fullFactorial(base, 2);
   std::vector<std::vector<std::size_t>> words;
   std::vector<double> signs;

@@ -3,6 +3,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "design_size.h"
 #include "repose/doe/design.h"
 
 namespace doe {
@@ -32,6 +33,7 @@ void shuffle(std::vector<std::size_t>& v, std::mt19937_64& rng) {
 }  // namespace
 
 std::vector<std::size_t> randomRunOrder(std::size_t runs, std::uint64_t seed) {
+  detail::requireDesignSize(static_cast<double>(runs), 1, "a run order of " + std::to_string(runs) + " runs");
   std::vector<std::size_t> order(runs);
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::mt19937_64 rng(seed);
@@ -41,6 +43,7 @@ std::vector<std::size_t> randomRunOrder(std::size_t runs, std::uint64_t seed) {
 
 Matrix latinHypercube(std::size_t runs, std::size_t k, std::uint64_t seed) {
   if (runs < 2 || k < 1) throw std::invalid_argument("a Latin hypercube needs at least 2 runs and 1 factor");
+  detail::requireDesignSize(static_cast<double>(runs), static_cast<double>(k), "a Latin hypercube");
   std::mt19937_64 rng(seed);
   Matrix m(runs, std::vector<double>(k));
   const auto n = static_cast<double>(runs);
@@ -56,6 +59,9 @@ Matrix latinHypercube(std::size_t runs, std::size_t k, std::uint64_t seed) {
 Matrix withCentrePoints(Matrix design, std::size_t count) {
   const std::size_t k = design.empty() ? 0 : design.front().size();
   if (count > 0 && k == 0) throw std::invalid_argument("centre points need a design with at least one factor");
+  detail::requireDesignSize(
+      static_cast<double>(design.size()) + static_cast<double>(count), static_cast<double>(k),
+      "a design of " + std::to_string(design.size()) + " runs and " + std::to_string(count) + " centre points");
   for (std::size_t i = 0; i < count; ++i) design.emplace_back(k, 0.0);
   return design;
 }
@@ -64,6 +70,7 @@ Matrix stepPath(const std::vector<double>& start, const std::vector<double>& ste
   if (start.size() != step.size())
     throw std::invalid_argument("step path: " + std::to_string(start.size()) + " start values but " +
                                 std::to_string(step.size()) + " step sizes");
+  detail::requireDesignSize(static_cast<double>(steps), static_cast<double>(start.size()), "a step path");
   Matrix m;
   for (std::size_t s = 0; s < steps; ++s) {
     std::vector<double> run(start.size());

@@ -6,6 +6,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include "design_size.h"
+
 namespace doe {
 
 QuadraticForm quadraticForm(const ModelTerms& terms, const Eigen::VectorXd& coefficients) {
@@ -63,6 +65,7 @@ Matrix steepestAscent(const QuadraticForm& q, double step, std::size_t steps, bo
   if (!(step > 0)) throw std::invalid_argument("steepest ascent: step must be > 0, got " + std::to_string(step));
   const double norm = q.b.norm();
   if (norm == 0) throw std::invalid_argument("steepest ascent: the first-order coefficients are all zero");
+  detail::requireDesignSize(static_cast<double>(steps), static_cast<double>(q.b.size()), "a steepest-ascent path");
   const Eigen::VectorXd dir = (descent ? -1.0 : 1.0) * q.b / norm;
   Matrix path;
   for (std::size_t s = 0; s < steps; ++s) {

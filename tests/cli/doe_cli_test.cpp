@@ -359,3 +359,42 @@ TEST_CASE("repose analyze refuses an infinite value as it refuses NaN, naming th
   CHECK(r.err == "repose: error: " + data.string() + ": row 5, column 'angle': 'inf' is not a finite value\n");
   CHECK(r.out.empty());
 }
+
+TEST_CASE("repose design refuses a design beyond its stated maximum as a usage error, before making it") {
+  const std::pair<std::string, std::string> cases[] = {
+      {"ff -k 21", "design ff: a 2-level full factorial of 21 factors has 2097152 runs; a design has at most 1000000"},
+      {"lhs --runs 4000000000 -k 2", "design lhs: a Latin hypercube has 4000000000 runs; a design has at most 1000000"},
+      {"ccd -k 2 --center 1000000000",
+       "design ccd: a central composite design of 2 factors and 1000000000 + 0 centre points has 1000000008 runs; a "
+       "design has at most 1000000"},
+      {"steepest --start 0,0 --step 1,1 --steps 4000000000",
+       "design steepest: a step path has 4000000000 runs; a design has at most 1000000"},
+      {"ff -k 30", "-k 30: -k names at most 26 factors (A to Z); name more with --factors"},
+  };
+  for (const auto& [args, message] : cases) {
+    CAPTURE(args);
+    const auto r = runRepose("design " + args);
+    CHECK(r.exitCode == 2);
+    CHECK(r.err == "repose: error: " + message + "\n");
+  }
+  CHECK(runRepose("design --help").out.find("A design has at most 1000000 runs and 10000000 values") !=
+        std::string::npos);
+}
+
+TEST_CASE("repose design: factor names are distinct names, and -k agrees with --factors") {
+  const std::pair<std::string, std::string> cases[] = {
+      {"ccd --factors A,A", "--factors: 'A' is named twice"},
+      {"ccd --factors A,B -k 3", "-k 3 disagrees with --factors, which names 2: give one of them"},
+      {"ccd -k 2 --factors 'A B'", "--factors: 'A B' is not a name (a letter, then letters, digits or _)"},
+      {"ff --factors A,2B", "--factors: '2B' is not a name (a letter, then letters, digits or _)"},
+  };
+  for (const auto& [args, message] : cases) {
+    CAPTURE(args);
+    const auto r = runRepose("design " + args);
+    CHECK(r.exitCode == 2);
+    CHECK(r.err == "repose: error: " + message + "\n");
+    CHECK(r.out.empty());
+  }
+  CHECK(runRepose("design ccd --factors A,B -k 2").exitCode == 0);
+  CHECK(runRepose("design ccd --factors Static_mu,rolling2").exitCode == 0);
+}

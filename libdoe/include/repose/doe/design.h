@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,16 @@
 // Experimental designs in coded units (−1 low, 0 centre, +1 high), one row per run in standard
 // order, one column per factor. decode() turns them into actual settings.
 namespace doe {
+
+/// The most runs, and the most values (runs × factors), that a design function below makes: a
+/// larger request throws DesignTooLarge before anything is allocated.
+inline constexpr std::size_t kMaxDesignRuns = 1'000'000;
+inline constexpr std::size_t kMaxDesignValues = 10'000'000;
+
+/// A design beyond kMaxDesignRuns or kMaxDesignValues; the message names the design and its size.
+struct DesignTooLarge : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
 
 /// Full factorial with `levels` = 2 (±1) or 3 (−1, 0, +1) per factor, k >= 1, in standard
 /// (Yates) order: the first factor changes fastest.
