@@ -16,8 +16,7 @@ namespace {
 
 struct OptimizeOptions {
   std::vector<std::string> models;
-  double target = 0;
-  bool hasTarget = false;
+  std::string target;
   std::vector<std::string> goals;
   std::vector<std::string> bounds;
   std::vector<std::string> plane;
@@ -30,14 +29,18 @@ struct OptimizeOptions {
   bool json = false;
 };
 
+// Refuses nan and inf here, before they reach the curve search or GSL's simplex.
 double parseNumber(const std::string& s, const std::string& what) {
+  double v = 0;
   try {
     std::size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used == s.size()) return v;
-  } catch (const std::exception&) {
+    v = std::stod(s, &used);
+    if (used != s.size()) throw UsageError(what + ": '" + s + "' is not a number");
+  } catch (const std::logic_error&) {  // stod: std::invalid_argument, std::out_of_range
+    throw UsageError(what + ": '" + s + "' is not a number");
   }
-  throw UsageError(what + ": '" + s + "' is not a number");
+  if (!std::isfinite(v)) throw UsageError(what + ": '" + s + "' is not a finite number");
+  return v;
 }
 
 std::size_t factorIndex(const doe::ResponseModel& m, const std::string& name, const std::string& what) {
@@ -121,17 +124,28 @@ void runOptimize(const OptimizeOptions& o) {
     if (!same) throw UsageError("the models must have the same factors in the same order");
   }
   std::vector<doe::ResponseGoal> goals;
-  if (o.hasTarget) {
+  if (!o.target.empty()) {
     if (models.size() != 1 || !o.goals.empty())
       throw UsageError("--target is for one model; with several, give one --goal per model");
-    goals.push_back(parseGoal("target=" + std::to_string(o.target), first));
-    goals.back().target = o.target;
+    const double target = parseNumber(o.target, "--target");
+    goals.push_back(parseGoal("target=" + o.target, first));
+    goals.back().target = target;
   } else {
     if (o.goals.size() != models.size())
       throw UsageError("give --target VALUE, or one --goal per model (" + std::to_string(models.size()) + ")");
     for (std::size_t m = 0; m < models.size(); ++m) goals.push_back(parseGoal(o.goals[m], models[m]));
   }
   const auto bounds = parseBounds(o, first);
+  std::vector<std::string> warnings;
+  for (std::size_t f = 0; f < bounds.size(); ++f) {
+    const auto& factor = first.factors[f];
+    if (bounds[f].low < factor.low || bounds[f].high > factor.high)
+      warnings.push_back("--bounds " + factor.name + "=" + formatNumber(bounds[f].low, 8) + ":" +
+                         formatNumber(bounds[f].high, 8) + " reaches beyond the model's range of " + factor.name +
+                         " (" + formatNumber(factor.low, 8) + " to " + formatNumber(factor.high, 8) +
+                         "): the predictions there are extrapolated");
+  }
+  for (const auto& w : warnings) std::cerr << "repose: warning: " << w << '\n';
 
   doe::TargetCurve curve;
   const bool wantCurve = models.size() == 1 && goals[0].goal == doe::Goal::target && first.factors.size() >= 2;
@@ -155,9 +169,12 @@ void runOptimize(const OptimizeOptions& o) {
     for (std::size_t f = 0; f < p.size(); ++f) pj[first.factors[f].name] = p[f];
     return pj;
   };
+  j["warnings"] = warnings;
   if (wantCurve) {
     j["target"] = goals[0].target;
-    j["curve"] = {{"points_found", curve.pointCount()}, {"branches", nlohmann::json::array()}};
+    j["curve"] = {{"points_found", curve.pointCount()},
+                  {"predicted_range", {curve.lowest, curve.highest}},
+                  {"branches", nlohmann::json::array()}};
     for (const auto& branch : curve.branches) {
       auto bj = nlohmann::json::array();
       for (const auto& p : thin(branch, o.points, bounds)) {
@@ -184,7 +201,9 @@ void runOptimize(const OptimizeOptions& o) {
     if (wantCurve) {
       text += "Settings where " + first.response + " = " + formatNumber(goals[0].target, 8) + " inside the bounds: ";
       if (curve.branches.empty())
-        text += "none\n";
+        text += "none: on the search grid of " + first.factors[co.xFactor].name + " and " +
+                first.factors[co.yFactor].name + " the model predicts " + formatNumber(curve.lowest, 6) + " to " +
+                formatNumber(curve.highest, 6) + "\n";
       else
         text += std::to_string(curve.branches.size()) + " curve branch(es), points along each:\n";
       auto h = header;
@@ -230,9 +249,7 @@ void addOptimizeCommand(CLI::App& app) {
   sub->add_option("models", o->models, "model JSON files written by 'repose analyze --save-model'")
       ->required()
       ->check(CLI::ExistingFile);
-  sub->add_option("--target", o->target, "target response (one model)")->each([o](const std::string&) {
-    o->hasTarget = true;
-  });
+  sub->add_option("--target", o->target, "target response (one model)");
   sub->add_option("--goal", o->goals, "per model: max, min, target=VALUE or range=LOW:HIGH")->delimiter(',');
   sub->add_option("--bounds", o->bounds, "factor ranges NAME=LOW:HIGH (default: the model's coded range)")
       ->delimiter(',');
@@ -243,7 +260,9 @@ void addOptimizeCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(3, 5001));
   sub->add_option("--solutions", o->solutions, "desirability optima printed")->capture_default_str();
-  sub->add_option("--starts", o->starts, "Nelder-Mead starts")->capture_default_str();
+  sub->add_option("--starts", o->starts, "Nelder-Mead starts")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{10000}));
   sub->add_option("--seed", o->seed, "seed of the starts")->capture_default_str();
   sub->add_option("-o,--output", o->output, "write to this file instead of stdout");
   sub->add_flag("--json", o->json, "print JSON");

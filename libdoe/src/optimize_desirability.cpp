@@ -13,6 +13,8 @@ namespace doe {
 namespace {
 
 void checkGoal(const ResponseGoal& g) {
+  if (!std::isfinite(g.low) || !std::isfinite(g.high) || (g.goal == Goal::target && !std::isfinite(g.target)))
+    throw std::invalid_argument("desirability: the limits and the target must be finite");
   if (!(g.low < g.high)) throw std::invalid_argument("desirability: the low limit must be below the high limit");
   if (!(g.weight > 0) || !(g.weightHigh > 0) || !(g.importance > 0))
     throw std::invalid_argument("desirability: weights and importance must be > 0");
@@ -41,6 +43,11 @@ struct Problem {
     double logSum = 0, rSum = 0, outside = 0;
     for (std::size_t m = 0; m < models.size(); ++m) {
       const double y = models[m].predict(x);
+      if (!std::isfinite(y)) {
+        // A huge box can overflow the polynomial; GSL's simplex stops at a non-finite value.
+        D = 0;
+        return std::numeric_limits<double>::max();
+      }
       const auto& g = goals[m];
       const double d = desirability(g, y);
       rSum += g.importance;
@@ -100,9 +107,12 @@ std::vector<DesirabilitySolution> maximizeDesirability(const std::vector<Respons
     throw std::invalid_argument("desirability: " + std::to_string(bounds.size()) + " bounds for " + std::to_string(k) +
                                 " factors");
   for (const auto& g : goals) checkGoal(g);
-  for (std::size_t f = 0; f < k; ++f)
+  for (std::size_t f = 0; f < k; ++f) {
+    if (!std::isfinite(bounds[f].low) || !std::isfinite(bounds[f].high))
+      throw std::invalid_argument("bounds of " + models.front().factors[f].name + " must be finite");
     if (!(bounds[f].low < bounds[f].high))
       throw std::invalid_argument("bounds of " + models.front().factors[f].name + ": low must be below high");
+  }
 
   const Problem problem{models, goals, bounds};
   const Matrix starts = latinHypercube(std::max<std::size_t>(options.starts, 2), k, options.seed);

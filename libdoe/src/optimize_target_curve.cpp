@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <tuple>
@@ -59,9 +61,13 @@ TargetCurve targetCurve(const ResponseModel& model, double target, const std::ve
   if (bounds.size() != k)
     throw std::invalid_argument("target curve: " + std::to_string(bounds.size()) + " bounds for " + std::to_string(k) +
                                 " factors");
-  for (std::size_t f = 0; f < k; ++f)
+  if (!std::isfinite(target)) throw std::invalid_argument("target curve: the target must be finite");
+  for (std::size_t f = 0; f < k; ++f) {
+    if (!std::isfinite(bounds[f].low) || !std::isfinite(bounds[f].high))
+      throw std::invalid_argument("bounds of " + model.factors[f].name + " must be finite");
     if (!(bounds[f].low < bounds[f].high))
       throw std::invalid_argument("bounds of " + model.factors[f].name + ": low must be below high");
+  }
   if (k < 2) throw std::invalid_argument("a target curve needs at least two factors (one factor: solve for the root)");
   if (o.xFactor >= k || o.yFactor >= k || o.xFactor == o.yFactor)
     throw std::invalid_argument("target curve: the two axes must be two different factors");
@@ -83,9 +89,17 @@ TargetCurve targetCurve(const ResponseModel& model, double target, const std::ve
                  (by.high - by.low) / double(n - 1)};
   auto X = [&](std::size_t i) { return i == n - 1 ? bx.high : pl.x0 + double(i) * pl.dx; };
   auto Y = [&](std::size_t j) { return j == n - 1 ? by.high : pl.y0 + double(j) * pl.dy; };
+  TargetCurve curve;
+  curve.lowest = std::numeric_limits<double>::infinity();
+  curve.highest = -curve.lowest;
   std::vector<double> fn(n * n);
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j) fn[i * n + j] = pl.f(X(i), Y(j));
+    for (std::size_t j = 0; j < n; ++j) {
+      const double y = model.predict(pl.at(X(i), Y(j)));
+      curve.lowest = std::min(curve.lowest, y);
+      curve.highest = std::max(curve.highest, y);
+      fn[i * n + j] = y - target;
+    }
   auto F = [&](std::size_t i, std::size_t j) { return fn[i * n + j]; };
   auto pos = [&](std::size_t i, std::size_t j) { return F(i, j) >= 0; };
 
@@ -128,7 +142,6 @@ TargetCurve targetCurve(const ResponseModel& model, double target, const std::ve
     }
 
   // Chain the segments: open branches start at an end (a point on the bounds), then closed loops.
-  TargetCurve curve;
   std::map<Edge, bool> used;
   auto walk = [&](const Edge& start) {
     std::vector<Point> branch;

@@ -33,6 +33,16 @@ const std::string kCcdResponses =
     "5,5,0.4,0.1,20.872\n6,6,0.4,0.1,21.209\n7,7,0.4,0.1,20.893\n8,8,0.2,0.1,16.969\n9,9,0.6,0.1,23.46\n"
     "10,10,0.4,0.0,13.84\n11,11,0.4,0.2,26.764\n";
 
+// The quadratic model of kCcdResponses, saved for `repose optimize`.
+std::string ccdModel() {
+  const auto data = scratch("ccd_resp.csv"), model = scratch("ccd_model.json");
+  writeText(data, kCcdResponses);
+  const auto r =
+      runRepose("analyze " + data.string() + " --response angle --model quadratic --save-model " + model.string());
+  REQUIRE(r.exitCode == 0);
+  return model.string();
+}
+
 const nlohmann::json& referenceCase(const std::string& id) {
   static const nlohmann::json cases = [] {
     std::ifstream in(std::string(REPOSE_TEST_DATA_DIR) + "/reference/reference_cases.json");
@@ -358,6 +368,58 @@ TEST_CASE("repose analyze refuses an infinite value as it refuses NaN, naming th
   CHECK(r.exitCode == 1);
   CHECK(r.err == "repose: error: " + data.string() + ": row 5, column 'angle': 'inf' is not a finite value\n");
   CHECK(r.out.empty());
+}
+
+TEST_CASE("repose optimize refuses non-finite targets, goals and bounds as usage errors naming the option") {
+  const auto model = ccdModel();
+  const std::pair<std::string, std::string> cases[] = {
+      {"--target nan", "--target: 'nan' is not a finite number"},
+      {"--target inf", "--target: 'inf' is not a finite number"},
+      {"--goal target=nan", "--goal target=nan: 'nan' is not a finite number"},
+      {"--goal range=10:inf", "--goal range=10:inf: 'inf' is not a finite number"},
+      {"--target 20 --bounds A=-inf:inf", "--bounds A=-inf:inf: '-inf' is not a finite number"},
+  };
+  for (const auto& [args, message] : cases) {
+    CAPTURE(args);
+    const auto r = runRepose("optimize " + model + " " + args);
+    CHECK(r.exitCode == 2);
+    CHECK(r.err == "repose: error: " + message + "\n");
+  }
+}
+
+TEST_CASE("repose optimize says the predicted range when the target is out of reach, and warns of extrapolation") {
+  const auto model = ccdModel();
+  const auto far = runRepose("optimize " + model + " --target 1e308 --json");
+  REQUIRE(far.exitCode == 0);
+  const auto j = nlohmann::json::parse(far.out);
+  CHECK(j["curve"]["branches"].empty());
+  const double lowest = j["curve"]["predicted_range"][0], highest = j["curve"]["predicted_range"][1];
+  REQUIRE(lowest < highest);
+  // The range is where the curve exists: just inside it there is one, just outside none.
+  auto branches = [&](double target) {
+    std::ostringstream t;
+    t.precision(17);
+    t << target;
+    const auto r = runRepose("optimize " + model + " --json --target " + t.str());
+    REQUIRE(r.exitCode == 0);
+    return nlohmann::json::parse(r.out)["curve"]["branches"].size();
+  };
+  CHECK(branches(highest - 0.01) > 0);
+  CHECK(branches(lowest + 0.01) > 0);
+  CHECK(branches(highest + 0.01) == 0);
+  CHECK(branches(lowest - 0.01) == 0);
+  const auto text = runRepose("optimize " + model + " --target 40");
+  REQUIRE(text.exitCode == 0);
+  CHECK(text.out.find("inside the bounds: none: on the search grid of A and B the model predicts ") !=
+        std::string::npos);
+
+  const auto wide = runRepose("optimize " + model + " --target 20 --bounds A=0:1.4 --json");
+  REQUIRE(wide.exitCode == 0);
+  const std::string warning =
+      "--bounds A=0:1.4 reaches beyond the model's range of A (0.2 to 0.6): the predictions there are extrapolated";
+  CHECK(wide.err == "repose: warning: " + warning + "\n");
+  CHECK(nlohmann::json::parse(wide.out)["warnings"] == std::vector<std::string>{warning});
+  CHECK(runRepose("optimize " + model + " --target 20").err.empty());
 }
 
 TEST_CASE("repose design refuses a design beyond its stated maximum as a usage error, before making it") {

@@ -49,9 +49,12 @@ struct TargetCurveOptions {
 /// factor). Each point solves Y = target to 1e-12 on a grid edge (marching squares + bisection).
 struct TargetCurve {
   std::vector<std::vector<std::vector<double>>> branches;  ///< each branch: points along the curve
+  double lowest = 0;   ///< smallest prediction on the search grid: targets below it have no curve
+  double highest = 0;  ///< largest prediction on the search grid
   std::size_t pointCount() const;
 };
 
+/// Throws std::invalid_argument for a non-finite target or bound, or bounds with low >= high.
 TargetCurve targetCurve(const ResponseModel& model, double target, const std::vector<Range>& bounds,
                         const TargetCurveOptions& options = {});
 
@@ -86,6 +89,7 @@ struct DesirabilitySolution {
 
 /// Maximises D over the bounds from several starts (GSL Nelder–Mead, simplex kept inside the
 /// bounds); returns the distinct optima found, best first. All models must share the factors.
+/// Throws std::invalid_argument for non-finite goals or bounds, before GSL is called.
 std::vector<DesirabilitySolution> maximizeDesirability(const std::vector<ResponseModel>& models,
                                                        const std::vector<ResponseGoal>& goals,
                                                        const std::vector<Range>& bounds,
