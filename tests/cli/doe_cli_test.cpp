@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -23,6 +25,36 @@ std::filesystem::path scratch(const std::string& name) {
 void writeText(const std::filesystem::path& p, const std::string& text) {
   std::ofstream out(p);
   out << text;
+}
+
+// The usability review's 11-run design in A and B with its run columns (a face-centred CCD).
+const std::string kCcdResponses =
+    "std,run,A,B,angle\n1,1,0.2,0.0,10.586\n2,2,0.6,0.0,16.235\n3,3,0.2,0.2,22.62\n4,4,0.6,0.2,28.771\n"
+    "5,5,0.4,0.1,20.872\n6,6,0.4,0.1,21.209\n7,7,0.4,0.1,20.893\n8,8,0.2,0.1,16.969\n9,9,0.6,0.1,23.46\n"
+    "10,10,0.4,0.0,13.84\n11,11,0.4,0.2,26.764\n";
+
+// The quadratic model of kCcdResponses, saved for `repose optimize`.
+std::string ccdModel() {
+  const auto data = scratch("ccd_resp.csv"), model = scratch("ccd_model.json");
+  writeText(data, kCcdResponses);
+  const auto r =
+      runRepose("analyze " + data.string() + " --response angle --model quadratic --save-model " + model.string());
+  REQUIRE(r.exitCode == 0);
+  return model.string();
+}
+
+const nlohmann::json& referenceCase(const std::string& id) {
+  static const nlohmann::json cases = [] {
+    std::ifstream in(std::string(REPOSE_TEST_DATA_DIR) + "/reference/reference_cases.json");
+    return nlohmann::json::parse(in)["cases"];
+  }();
+  for (const auto& c : cases)
+    if (c["id"] == id) return c;
+  throw std::runtime_error("no reference case " + id);
+}
+
+double relativeError(double x, double certified) {
+  return std::abs(x - certified) / std::abs(certified);
 }
 
 }  // namespace
@@ -211,4 +243,220 @@ TEST_CASE("repose analyze: bad cells, constant responses, too few runs and alias
   r = runRepose("analyze " + few.string() + " --response y --model A+Q");
   CHECK(r.exitCode == 2);
   CHECK(r.err.find("unknown factor 'Q'") != std::string::npos);
+}
+
+TEST_CASE("repose analyze --no-intercept fits through the actual origin: NIST StRD NoInt1 and NoInt2 certified") {
+  for (const char* id : {"nist_lls_noint1", "nist_lls_noint2"}) {
+    INFO(std::string(id));
+    const auto& c = referenceCase(id);
+    std::ostringstream csv;
+    csv.precision(17);
+    csv << "x,y\n";
+    for (std::size_t i = 0; i < c["inputs"]["y"].size(); ++i)
+      csv << c["inputs"]["x"][i][0].get<double>() << ',' << c["inputs"]["y"][i].get<double>() << '\n';
+    const auto data = scratch(std::string(id) + ".csv");
+    writeText(data, csv.str());
+    const auto r = runRepose("analyze " + data.string() + " --response y --factors x --no-intercept --json");
+    REQUIRE(r.exitCode == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    const auto& ex = c["expected"];
+    CHECK(j["no_intercept_origin"] == "actual");
+    REQUIRE(j["coefficients_actual"].size() == 1);
+    const auto& b = j["coefficients_actual"][0];
+    CHECK(b["term"] == "x");
+    // NIST certifies 15 digits; 1e-14 leaves one for the arithmetic.
+    CHECK(relativeError(b["estimate"], ex["coef"][0]) < 1e-14);
+    CHECK(relativeError(b["std_error"], ex["se"][0]) < 1e-14);
+    CHECK(relativeError(j["fit"]["residual_sd"], ex["resid_sd"]) < 1e-14);
+    CHECK(relativeError(j["fit"]["r2"], ex["r_squared"]) < 1e-14);
+    CHECK(relativeError(j["anova"][0]["ss"], ex["anova"]["reg_SS"]) < 1e-14);
+    CHECK(relativeError(j["anova"][0]["F"], ex["anova"]["F"]) < 1e-14);
+  }
+  const auto plain =
+      runRepose("analyze " + scratch("nist_lls_noint1.csv").string() + " --response y --factors x --no-intercept");
+  REQUIRE(plain.exitCode == 0);
+  CHECK(plain.out.find("no intercept: through the origin of the actual units") != std::string::npos);
+  CHECK(plain.out.find("ANOVA (partial sums of squares, actual units)") != std::string::npos);
+  CHECK(plain.out.find("y = 2.07438*x\n") != std::string::npos);
+}
+
+TEST_CASE("repose analyze --no-intercept-coded fits through the design centre, and says so") {
+  // NoInt1 is y = 135 + 5 x_coded: through the coded origin the slope is 5 and y = x - 65.
+  const auto data = scratch("noint1_coded.csv");
+  std::string csv = "x,y\n";
+  for (int i = 0; i <= 10; ++i) csv += std::to_string(60 + i) + "," + std::to_string(130 + i) + "\n";
+  writeText(data, csv);
+  const auto r = runRepose("analyze " + data.string() + " --response y --factors x --no-intercept-coded --json");
+  REQUIRE(r.exitCode == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["no_intercept_origin"] == "coded");
+  REQUIRE(j["coefficients"].size() == 1);
+  CHECK(j["coefficients"][0]["estimate"].get<double>() == doctest::Approx(5).epsilon(1e-13));
+  REQUIRE(j["coefficients_actual"].size() == 2);
+  CHECK(j["coefficients_actual"][0]["term"] == "Intercept");
+  CHECK(j["coefficients_actual"][0]["estimate"].get<double>() == doctest::Approx(-65).epsilon(1e-13));
+  const auto both = runRepose("analyze " + data.string() + " --response y --no-intercept --no-intercept-coded");
+  CHECK(both.exitCode == 2);
+  CHECK(both.err == "repose: error: --no-intercept excludes --no-intercept-coded\n");
+}
+
+TEST_CASE(
+    "repose design ccd --alpha: orthogonal-blocking is rsm's and pyDOE3's orthogonal, orthogonal-quadratic dexpy's") {
+  // Axial run 1 of k = 3 and k = 4 with 4 + 4 centre points (tests/data/designs).
+  auto axial = [](const std::string& alpha, int k) {
+    const auto r =
+        runRepose("design ccd -k " + std::to_string(k) + " --center 4 --axial-center 4 --json --alpha " + alpha);
+    REQUIRE(r.exitCode == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    return -j["runs"][(1 << k) + 4]["coded"][0].get<double>();
+  };
+  CHECK(axial("orthogonal-blocking", 3) == doctest::Approx(1.8257418583505536).epsilon(1e-12));
+  CHECK(axial("orthogonal-blocking", 4) == doctest::Approx(2.1908902300206647).epsilon(1e-12));
+  CHECK(axial("orthogonal", 3) == doctest::Approx(1.8257418583505536).epsilon(1e-12));
+  CHECK(axial("orthogonal-quadratic", 3) == doctest::Approx(1.622729053388396).epsilon(1e-12));
+  CHECK(axial("orthogonal-quadratic", 4) == doctest::Approx(1.8203594422489096).epsilon(1e-12));
+  const auto help = runRepose("design --help");
+  CHECK(help.out.find("orthogonal-blocking (also 'orthogonal', as R rsm and pyDOE3 name it)") != std::string::npos);
+  CHECK(help.out.find("orthogonal-quadratic") != std::string::npos);
+  const auto bad = runRepose("design ccd -k 3 --alpha orthogonality");
+  CHECK(bad.exitCode == 2);
+  CHECK(bad.err ==
+        "repose: error: --alpha: 'orthogonality' is not rotatable, orthogonal-blocking (orthogonal), "
+        "orthogonal-quadratic or a positive number\n");
+}
+
+TEST_CASE("repose analyze reads Excel's CSV UTF-8: the byte-order mark is not part of the first name") {
+  const auto plain = scratch("plain.csv"), bom = scratch("bom.csv");
+  writeText(plain, kCcdResponses);
+  writeText(bom, "\xEF\xBB\xBF" + kCcdResponses);
+  const auto a = runRepose("analyze " + plain.string() + " --response angle --model quadratic --json");
+  const auto b = runRepose("analyze " + bom.string() + " --response angle --model quadratic --json");
+  REQUIRE(b.exitCode == 0);
+  CHECK(b.err.empty());
+  const auto j = nlohmann::json::parse(b.out);
+  CHECK(j["fit"]["p"] == 6);  // A and B only: std and run are not factors
+  CHECK(j["factors"].size() == 2);
+  CHECK(b.out == a.out);
+}
+
+TEST_CASE("repose analyze warns when a default factor column is a run index 1..n") {
+  // The review's data with its std column renamed: it would be fitted as a third factor.
+  std::string text = kCcdResponses;
+  text.replace(0, 3, "idx");
+  const auto data = scratch("indexed.csv");
+  writeText(data, text);
+  const auto r = runRepose("analyze " + data.string() + " --response angle --json");
+  REQUIRE(r.exitCode == 0);
+  const std::string warning =
+      "column 'idx' is 1, 2, ..., 11 in row order, a run index, and is fitted as a factor: name the factors with "
+      "--factors";
+  CHECK(r.err == "repose: warning: " + warning + "\n");
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["warnings"] == std::vector<std::string>{warning});
+  const auto named = runRepose("analyze " + data.string() + " --response angle --factors A,B --json");
+  REQUIRE(named.exitCode == 0);
+  CHECK(named.err.empty());
+  CHECK(nlohmann::json::parse(named.out)["warnings"].empty());
+}
+
+TEST_CASE("repose analyze refuses an infinite value as it refuses NaN, naming the cell") {
+  std::string text = kCcdResponses;
+  text.replace(text.find("28.771"), 6, "inf");
+  const auto data = scratch("inf.csv");
+  writeText(data, text);
+  const auto r = runRepose("analyze " + data.string() + " --response angle --model quadratic");
+  CHECK(r.exitCode == 1);
+  CHECK(r.err == "repose: error: " + data.string() + ": row 5, column 'angle': 'inf' is not a finite value\n");
+  CHECK(r.out.empty());
+}
+
+TEST_CASE("repose optimize refuses non-finite targets, goals and bounds as usage errors naming the option") {
+  const auto model = ccdModel();
+  const std::pair<std::string, std::string> cases[] = {
+      {"--target nan", "--target: 'nan' is not a finite number"},
+      {"--target inf", "--target: 'inf' is not a finite number"},
+      {"--goal target=nan", "--goal target=nan: 'nan' is not a finite number"},
+      {"--goal range=10:inf", "--goal range=10:inf: 'inf' is not a finite number"},
+      {"--target 20 --bounds A=-inf:inf", "--bounds A=-inf:inf: '-inf' is not a finite number"},
+  };
+  for (const auto& [args, message] : cases) {
+    CAPTURE(args);
+    const auto r = runRepose("optimize " + model + " " + args);
+    CHECK(r.exitCode == 2);
+    CHECK(r.err == "repose: error: " + message + "\n");
+  }
+}
+
+TEST_CASE("repose optimize says the predicted range when the target is out of reach, and warns of extrapolation") {
+  const auto model = ccdModel();
+  const auto far = runRepose("optimize " + model + " --target 1e308 --json");
+  REQUIRE(far.exitCode == 0);
+  const auto j = nlohmann::json::parse(far.out);
+  CHECK(j["curve"]["branches"].empty());
+  const double lowest = j["curve"]["predicted_range"][0], highest = j["curve"]["predicted_range"][1];
+  REQUIRE(lowest < highest);
+  // The range is where the curve exists: just inside it there is one, just outside none.
+  auto branches = [&](double target) {
+    std::ostringstream t;
+    t.precision(17);
+    t << target;
+    const auto r = runRepose("optimize " + model + " --json --target " + t.str());
+    REQUIRE(r.exitCode == 0);
+    return nlohmann::json::parse(r.out)["curve"]["branches"].size();
+  };
+  CHECK(branches(highest - 0.01) > 0);
+  CHECK(branches(lowest + 0.01) > 0);
+  CHECK(branches(highest + 0.01) == 0);
+  CHECK(branches(lowest - 0.01) == 0);
+  const auto text = runRepose("optimize " + model + " --target 40");
+  REQUIRE(text.exitCode == 0);
+  CHECK(text.out.find("inside the bounds: none: on the search grid of A and B the model predicts ") !=
+        std::string::npos);
+
+  const auto wide = runRepose("optimize " + model + " --target 20 --bounds A=0:1.4 --json");
+  REQUIRE(wide.exitCode == 0);
+  const std::string warning =
+      "--bounds A=0:1.4 reaches beyond the model's range of A (0.2 to 0.6): the predictions there are extrapolated";
+  CHECK(wide.err == "repose: warning: " + warning + "\n");
+  CHECK(nlohmann::json::parse(wide.out)["warnings"] == std::vector<std::string>{warning});
+  CHECK(runRepose("optimize " + model + " --target 20").err.empty());
+}
+
+TEST_CASE("repose design refuses a design beyond its stated maximum as a usage error, before making it") {
+  const std::pair<std::string, std::string> cases[] = {
+      {"ff -k 21", "design ff: a 2-level full factorial of 21 factors has 2097152 runs; a design has at most 1000000"},
+      {"lhs --runs 4000000000 -k 2", "design lhs: a Latin hypercube has 4000000000 runs; a design has at most 1000000"},
+      {"ccd -k 2 --center 1000000000",
+       "design ccd: a central composite design of 2 factors and 1000000000 + 0 centre points has 1000000008 runs; a "
+       "design has at most 1000000"},
+      {"steepest --start 0,0 --step 1,1 --steps 4000000000",
+       "design steepest: a step path has 4000000000 runs; a design has at most 1000000"},
+      {"ff -k 30", "-k 30: -k names at most 26 factors (A to Z); name more with --factors"},
+  };
+  for (const auto& [args, message] : cases) {
+    CAPTURE(args);
+    const auto r = runRepose("design " + args);
+    CHECK(r.exitCode == 2);
+    CHECK(r.err == "repose: error: " + message + "\n");
+  }
+  CHECK(runRepose("design --help").out.find("A design has at most 1000000 runs and 10000000 values") !=
+        std::string::npos);
+}
+
+TEST_CASE("repose design: factor names are distinct names, and -k agrees with --factors") {
+  const std::pair<std::string, std::string> cases[] = {
+      {"ccd --factors A,A", "--factors: 'A' is named twice"},
+      {"ccd --factors A,B -k 3", "-k 3 disagrees with --factors, which names 2: give one of them"},
+      {"ccd -k 2 --factors 'A B'", "--factors: 'A B' is not a name (a letter, then letters, digits or _)"},
+      {"ff --factors A,2B", "--factors: '2B' is not a name (a letter, then letters, digits or _)"},
+  };
+  for (const auto& [args, message] : cases) {
+    CAPTURE(args);
+    const auto r = runRepose("design " + args);
+    CHECK(r.exitCode == 2);
+    CHECK(r.err == "repose: error: " + message + "\n");
+    CHECK(r.out.empty());
+  }
+  CHECK(runRepose("design ccd --factors A,B -k 2").exitCode == 0);
+  CHECK(runRepose("design ccd --factors Static_mu,rolling2").exitCode == 0);
 }
