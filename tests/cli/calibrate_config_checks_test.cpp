@@ -129,7 +129,7 @@ TEST_CASE("calibrate checks: every point the designs reach goes through the heap
   fs::remove_all(dir);
 }
 
-TEST_CASE("calibrate checks: factor names are identifiers, each used once; keys once; stages agree") {
+TEST_CASE("calibrate checks: factor names are identifiers used once, keys used once, and the stages agree") {
   const auto dir = freshDir("checks-names");
   json c = fullCalibration();
   c["factors"][1]["name"] = "A";

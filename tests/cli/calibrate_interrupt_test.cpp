@@ -66,7 +66,7 @@ bool anyNamed(const fs::path& dir, const std::string& prefix) {
 }  // namespace
 
 TEST_CASE(
-    "calibrate: SIGINT, even to a start that ignored it, stops the runs at a checkpoint; a rerun redoes nothing") {
+    "calibrate: SIGINT, even to a start that ignored it, stops the runs at a checkpoint, and a rerun redoes nothing") {
   const auto dir = freshDir("interrupt");
   const auto config = writeConfig(dir, tinyCalibration());
   // A workdir with a quote and a command substitution: no shell or gnuplot script runs it.

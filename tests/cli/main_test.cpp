@@ -20,7 +20,7 @@ TEST_CASE("repose --help lists the subcommands") {
   CHECK(r.out.find("timestep") != std::string::npos);
 }
 
-TEST_CASE("repose help lists the subcommands; a word that names no command says so") {
+TEST_CASE("repose help lists the subcommands, and a word that names no command says so") {
   const auto help = runRepose("help");
   CHECK(help.exitCode == 0);
   CHECK(help.out.find("calibrate") != std::string::npos);
