@@ -31,8 +31,13 @@ void runSyntheticHeap(SyntheticHeapCommandOptions o) {
     throw UsageError(e.what());
   }
   writeImageAtomically(o.output, h.image);
-  const nlohmann::json truth = {{"file", o.output},     {"left_deg", h.leftDeg}, {"right_deg", h.rightDeg},
-                                {"base_y_px", h.baseY}, {"apex_x_px", h.apexX},  {"apex_y_px", h.apexY}};
+  const nlohmann::json truth = {{"file", o.output},
+                                {"left_deg", h.leftDeg},
+                                {"right_deg", h.rightDeg},
+                                {"base_y_px", h.baseY},
+                                {"apex_x_px", h.apexX},
+                                {"apex_y_px", h.apexY},
+                                {"straight_y_px", {h.straightTopY, h.straightBottomY}}};
   if (o.json)
     std::cout << truth.dump(2) << '\n';
   else
@@ -58,6 +63,14 @@ void addSyntheticHeapCommand(CLI::App& app) {
   sub->add_option("--holes", h.holes, "holes inside the heap");
   sub->add_option("--stray-seeds", h.straySeeds, "seeds on the base beside the heap");
   sub->add_option("--texture", h.textureAmplitude, "background texture amplitude [gray levels]");
+  sub->add_option("--cap", h.capFraction, "rounded cap: share of the flanks' height [0, 0.6]");
+  sub->add_option("--toe", h.toeFraction, "rounded toe: share of the flanks' height [0, 0.3]");
+  sub->add_flag("--seed-outline", h.seedOutline, "seeds on the outline and inside the heap");
+  sub->add_option("--seed-length", h.seedLengthPx, "seed length [px] (default 2.4 % of the shorter side)");
+  sub->add_option("--shadow", h.shadowOffsetPx, "shadow beside the heap, offset to the right [px]");
+  sub->add_option("--steel", h.plateStreaks, "brushed-steel streaks on the plate [gray levels]");
+  sub->add_option("--grain", h.textureGrainPx, "texture grain [px]")->capture_default_str();
+  sub->add_option("--jpeg-quality", h.jpegQuality, "JPEG round trip at this quality [1, 100]");
   sub->add_flag("--light", o->lightHeap, "light heap on a dark background");
   sub->add_option("--seed", h.seed, "random seed")->capture_default_str();
   sub->add_flag("--json", o->json, "print the ground truth as JSON");

@@ -6,14 +6,17 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "synthetic_outline.h"
+#include "synthetic_seeds.h"
 
 namespace image {
 
 namespace {
-
-constexpr int kSubRows = 16;
 
 void checkOptions(const SyntheticHeapOptions& o) {
   if (o.width < 64 || o.height < 48) throw std::invalid_argument("synthetic heap: image must be at least 64x48 px");
@@ -25,36 +28,54 @@ void checkOptions(const SyntheticHeapOptions& o) {
     throw std::invalid_argument("synthetic heap: height fraction must be in [0, base fraction)");
   if (!(o.baseWidthFraction > 0 && o.baseWidthFraction <= 1))
     throw std::invalid_argument("synthetic heap: base width fraction must be in (0, 1]");
+  if (!(o.capFraction >= 0 && o.capFraction <= 0.6 && o.toeFraction >= 0 && o.toeFraction <= 0.3 &&
+        o.capFraction + o.toeFraction < 0.9))
+    throw std::invalid_argument(
+        "synthetic heap: cap fraction must be in [0, 0.6], toe fraction in [0, 0.3], "
+        "their sum < 0.9");
+  if (o.seedLengthPx < 0) throw std::invalid_argument("synthetic heap: seed length must be >= 0 px");
+  if (o.shadowOffsetPx < 0 || !(o.shadowStrength >= 0 && o.shadowStrength < 1))
+    throw std::invalid_argument("synthetic heap: shadow offset must be >= 0 px and its strength in [0, 1)");
+  if (!(o.textureGrainPx >= 1)) throw std::invalid_argument("synthetic heap: texture grain must be >= 1 px");
+  if (o.jpegQuality < 0 || o.jpegQuality > 100)
+    throw std::invalid_argument("synthetic heap: JPEG quality must be in [1, 100] (0 = no JPEG)");
 }
 
-// Exact coverage of each pixel by the triangle: per sub-row, the overlap of the heap's interval
-// [xl, xr] with each pixel's [i − ½, i + ½].
-void drawTriangle(cv::Mat& cover, double apexX, double apexY, double baseY, double cotL, double cotR) {
-  const int y0 = std::max(0, static_cast<int>(std::floor(apexY + 0.5)));
-  const int y1 = std::min(cover.rows - 1, static_cast<int>(std::ceil(baseY + 0.5)));
-  for (int y = y0; y <= y1; ++y) {
-    auto* row = cover.ptr<float>(y);
-    for (int s = 0; s < kSubRows; ++s) {
-      const double yy = y - 0.5 + (s + 0.5) / kSubRows;
-      if (yy < apexY || yy >= baseY) continue;
-      const double xl = std::max(-0.5, apexX - (yy - apexY) * cotL);
-      const double xr = std::min(cover.cols - 0.5, apexX + (yy - apexY) * cotR);
-      const int i0 = static_cast<int>(std::floor(xl + 0.5)), i1 = static_cast<int>(std::floor(xr + 0.5));
-      for (int i = i0; i <= std::min(i1, cover.cols - 1); ++i) {
-        const double overlap = std::min(xr, i + 0.5) - std::max(xl, i - 0.5);
-        if (overlap > 0) row[i] += static_cast<float>(overlap / kSubRows);
-      }
-    }
-  }
+// Random values every `grainPx` pixels, in [−1, 1], linearly interpolated to `size`.
+cv::Mat speckle(cv::Size size, double grainPx, std::uint32_t seed) {
+  cv::Mat coarse(std::max(2, static_cast<int>(size.height / grainPx)),
+                 std::max(2, static_cast<int>(size.width / grainPx)), CV_32F);
+  cv::RNG rng(seed);
+  rng.fill(coarse, cv::RNG::UNIFORM, -1.0, 1.0);
+  cv::Mat texture;
+  cv::resize(coarse, texture, size, 0, 0, cv::INTER_LINEAR);
+  return texture;
 }
 
-// Anti-aliased filled ellipses, as coverage in [0, 1].
-cv::Mat blobs(cv::Size size, const std::vector<cv::RotatedRect>& shapes) {
-  cv::Mat m = cv::Mat::zeros(size, CV_8U);
-  for (const auto& e : shapes) cv::ellipse(m, e, cv::Scalar(255), cv::FILLED, cv::LINE_AA);
-  cv::Mat f;
-  m.convertTo(f, CV_32F, 1.0 / 255);
-  return f;
+// Brushed steel below the base line: streaks long across the image, short in height, and a
+// bright rim where the light catches the plate's top edge.
+void brushSteel(cv::Mat& background, double baseY, double amplitude, double plateLevel, std::uint32_t seed) {
+  const int top = std::clamp(static_cast<int>(std::ceil(baseY)), 0, background.rows);
+  if (top == background.rows) return;
+  cv::Mat plate = background.rowRange(top, background.rows);
+  cv::Mat coarse(std::max(2, plate.rows / 2), std::max(2, plate.cols / 60), CV_32F);
+  cv::RNG rng(seed + 104729);
+  rng.fill(coarse, cv::RNG::UNIFORM, -1.0, 1.0);
+  cv::Mat streaks;
+  cv::resize(coarse, streaks, plate.size(), 0, 0, cv::INTER_LINEAR);
+  plate += amplitude * streaks;
+  const int rim = std::max(1, background.rows / 300);
+  plate.rowRange(0, std::min(rim, plate.rows)).setTo(std::min(250.0, plateLevel + 60));
+}
+
+// The silhouette (and anything else in `cover`) shifted right by `offsetPx`, blurred by half of
+// it: the share of the light each background pixel loses.
+cv::Mat shadowOf(const cv::Mat& cover, double offsetPx, double strength) {
+  const cv::Matx23d shift(1, 0, offsetPx, 0, 1, 0);
+  cv::Mat shadow;
+  cv::warpAffine(cover, shadow, shift, cover.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::GaussianBlur(shadow, shadow, {0, 0}, std::max(0.5, offsetPx / 2));
+  return strength * shadow;
 }
 
 }  // namespace
@@ -62,29 +83,46 @@ cv::Mat blobs(cv::Size size, const std::vector<cv::RotatedRect>& shapes) {
 SyntheticHeap drawSyntheticHeap(const SyntheticHeapOptions& o) {
   checkOptions(o);
   const double W = o.width, H = o.height;
-  const double cotL = 1 / std::tan(o.leftDeg * std::numbers::pi / 180);
-  const double cotR = 1 / std::tan(o.rightDeg * std::numbers::pi / 180);
+  detail::HeapOutline outline;
+  outline.cotL = 1 / std::tan(o.leftDeg * std::numbers::pi / 180);
+  outline.cotR = 1 / std::tan(o.rightDeg * std::numbers::pi / 180);
+  const double cotL = outline.cotL, cotR = outline.cotR;
   SyntheticHeap out;
   out.leftDeg = o.leftDeg, out.rightDeg = o.rightDeg;
   // The base line on a pixel edge, so the heap covers whole rows above it.
   out.baseY = std::round(o.baseFraction * H) - 0.5;
-  const double maxHeight = std::min(out.baseY - 0.15 * H, o.baseWidthFraction * W / (cotL + cotR));
+  // A toe runs out a toe height further on each side than the flank would.
+  const double spread = 1 + o.toeFraction;
+  const double maxHeight = std::min(out.baseY - 0.15 * H, o.baseWidthFraction * W / ((cotL + cotR) * spread));
   const double heapHeight = o.heightFraction > 0 ? o.heightFraction * H : maxHeight;
   // An explicit height may overflow the sides (a heap cut off by the image border).
-  if ((o.heightFraction == 0 && heapHeight > maxHeight + 1e-9) || heapHeight < 8)
+  if ((o.heightFraction == 0 && heapHeight > maxHeight + 1e-9) || heapHeight * (1 - o.capFraction / 2) < 8)
     throw std::invalid_argument("synthetic heap: a heap " + std::to_string(heapHeight) + " px high with these angles " +
                                 "does not fit the image");
-  const double footL0 = (W - heapHeight * (cotL + cotR)) / 2;
-  out.apexX = footL0 + heapHeight * cotL;
-  out.apexY = out.baseY - heapHeight;
-  const double footL = out.apexX - heapHeight * cotL, footR = out.apexX + heapHeight * cotR;
+  const double footL0 = (W - heapHeight * spread * (cotL + cotR)) / 2;
+  out.apexX = footL0 + heapHeight * spread * cotL;
+  out.flankApexY = out.baseY - heapHeight;
+  outline.apexX = out.apexX, outline.flankApexY = out.flankApexY, outline.baseY = out.baseY;
+  outline.height = heapHeight;
+  outline.capPx = o.capFraction * heapHeight, outline.toePx = o.toeFraction * heapHeight;
+  out.apexY = outline.topY();
+  out.straightTopY = out.flankApexY + outline.capPx;
+  out.straightBottomY = out.baseY - outline.toePx;
+  const double footL = out.apexX - heapHeight * spread * cotL, footR = out.apexX + heapHeight * spread * cotR;
 
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> u(0, 1);
   cv::Mat cover = cv::Mat::zeros(o.height, o.width, CV_32F);
-  drawTriangle(cover, out.apexX, out.apexY, out.baseY, cotL, cotR);
+  detail::drawOutlineCoverage(cover, outline);
 
-  const double seedSize = std::max(3.0, 0.012 * std::min(W, H));  // a seed's half-length [px]
+  // A seed's half-length [px].
+  const double seedSize = o.seedLengthPx > 0 ? o.seedLengthPx / 2 : std::max(3.0, 0.012 * std::min(W, H));
+  cv::Mat level;  // the heap's gray per pixel; empty: heapLevel everywhere
+  if (o.seedOutline) {
+    level = cv::Mat(cover.size(), CV_32F, cv::Scalar(o.heapLevel));
+    std::mt19937 seedRng(o.seed + 15485863);
+    detail::drawHeapSeeds(outline, {2 * seedSize, o.heapLevel, o.backgroundLevel - o.heapLevel}, seedRng, cover, level);
+  }
   if (o.holes > 0) {
     std::vector<cv::RotatedRect> holes;
     for (int i = 0; i < o.holes; ++i) {
@@ -92,14 +130,14 @@ SyntheticHeap drawSyntheticHeap(const SyntheticHeapOptions& o) {
       const double y = out.baseY - h;
       // Inside: the centre at least 2 seed half-lengths from each flank, measured square to it
       // (a hole that opened onto a flank would be a dent in the silhouette, not a hole).
-      const double xl = out.apexX - (heapHeight - h) * cotL + 2 * seedSize * std::sqrt(1 + cotL * cotL);
-      const double xr = out.apexX + (heapHeight - h) * cotR - 2 * seedSize * std::sqrt(1 + cotR * cotR);
+      const double xl = out.apexX - outline.halfWidthAbove(h, cotL) + 2 * seedSize * std::sqrt(1 + cotL * cotL);
+      const double xr = out.apexX + outline.halfWidthAbove(h, cotR) - 2 * seedSize * std::sqrt(1 + cotR * cotR);
       if (xr <= xl) continue;
       holes.emplace_back(cv::Point2f(static_cast<float>(xl + (xr - xl) * u(rng)), static_cast<float>(y)),
                          cv::Size2f(static_cast<float>(seedSize * 2), static_cast<float>(seedSize)),
                          static_cast<float>(180 * u(rng)));
     }
-    cover = cover.mul(1 - blobs(cover.size(), holes));
+    cover = cover.mul(1 - detail::ellipseCoverage(cover.size(), holes));
   }
   if (o.straySeeds > 0) {
     std::vector<cv::RotatedRect> seeds;
@@ -114,31 +152,29 @@ SyntheticHeap drawSyntheticHeap(const SyntheticHeapOptions& o) {
           cv::Size2f(static_cast<float>(seedSize * 2), static_cast<float>(seedSize)),
           static_cast<float>(20 * (u(rng) - 0.5)));
     }
-    cv::max(cover, blobs(cover.size(), seeds), cover);
+    cv::max(cover, detail::ellipseCoverage(cover.size(), seeds), cover);
   }
 
-  // Background (and plate below the base line), optionally textured.
+  // Background (and plate below the base line), optionally textured and shadowed.
   cv::Mat background(o.height, o.width, CV_32F, cv::Scalar(o.backgroundLevel));
-  if (o.plateLevel >= 0)
+  if (o.plateLevel >= 0) {
     for (int y = 0; y < o.height; ++y) {
       const double plate = std::clamp(y + 0.5 - out.baseY, 0.0, 1.0);
       background.row(y) = o.backgroundLevel + plate * (o.plateLevel - o.backgroundLevel);
     }
-  if (o.textureAmplitude > 0) {
-    cv::Mat coarse(std::max(2, o.height / 6), std::max(2, o.width / 6), CV_32F);
-    cv::RNG cvRng(o.seed);
-    cvRng.fill(coarse, cv::RNG::UNIFORM, -1.0, 1.0);
-    cv::Mat texture;
-    cv::resize(coarse, texture, cover.size(), 0, 0, cv::INTER_LINEAR);
-    background += o.textureAmplitude * texture;
+    if (o.plateStreaks > 0) brushSteel(background, out.baseY, o.plateStreaks, o.plateLevel, o.seed);
   }
+  if (o.textureAmplitude > 0) background += o.textureAmplitude * speckle(cover.size(), o.textureGrainPx, o.seed);
+  if (o.shadowOffsetPx > 0) background = background.mul(1 - shadowOf(cover, o.shadowOffsetPx, o.shadowStrength));
   cv::Mat value;
   if (o.darkHeap) {
-    value = background.mul(1 - cover) + o.heapLevel * cover;
+    value =
+        level.empty() ? background.mul(1 - cover) + o.heapLevel * cover : background.mul(1 - cover) + level.mul(cover);
   } else {
     // Light heap on a dark background: swap the two levels (and darken any plate accordingly).
     cv::Mat darkBackground = 255 - background;
-    value = darkBackground.mul(1 - cover) + (255 - o.heapLevel) * cover;
+    value = level.empty() ? darkBackground.mul(1 - cover) + (255 - o.heapLevel) * cover
+                          : darkBackground.mul(1 - cover) + (255 - level).mul(cover);
   }
   if (o.lightingGradient != 0) {
     cv::Mat gain(o.height, o.width, CV_32F);
@@ -162,6 +198,11 @@ SyntheticHeap drawSyntheticHeap(const SyntheticHeapOptions& o) {
   value.convertTo(channels[1], CV_8U, 0.98);
   value.convertTo(channels[2], CV_8U, 1.0);
   cv::merge(channels, 3, out.image);
+  if (o.jpegQuality > 0) {
+    std::vector<unsigned char> jpeg;
+    cv::imencode(".jpg", out.image, jpeg, {cv::IMWRITE_JPEG_QUALITY, o.jpegQuality});
+    out.image = cv::imdecode(jpeg, cv::IMREAD_COLOR);
+  }
   return out;
 }
 

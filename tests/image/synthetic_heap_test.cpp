@@ -38,3 +38,54 @@ TEST_CASE("synthetic heap: same seed same image, options checked") {
   o.leftDeg = 30, o.width = 10;
   CHECK_THROWS_AS(image::drawSyntheticHeap(o), std::invalid_argument);
 }
+
+TEST_CASE("synthetic heap: a rounded cap and toe have the area of their parabolas, straight flanks between") {
+  image::SyntheticHeapOptions o;
+  o.width = 800, o.height = 600;
+  o.leftDeg = 27, o.rightDeg = 35;
+  const auto sharp = image::drawSyntheticHeap(o);
+  o.capFraction = 0.3, o.toeFraction = 0.1;
+  const auto round = image::drawSyntheticHeap(o);
+  const auto coverage = [](const cv::Mat& bgr) {
+    cv::Mat red, cover;
+    cv::extractChannel(bgr, red, 2);
+    red.convertTo(cover, CV_64F, -1.0 / 150, 205.0 / 150);
+    return cv::sum(cover)[0];
+  };
+  // Each side's cap holds cot·d²/3 instead of the triangle's cot·d²/2; its toe cot·(H·t − t²/3)
+  // instead of the flank's cot·(H·t − t²/2). The rounded heap is drawn smaller, with its own
+  // height H, so it is compared with the analytic triangle of that H.
+  const double H = round.baseY - round.flankApexY, d = 0.3 * H, t = 0.1 * H;
+  const double cot = 1 / std::tan(27 * M_PI / 180) + 1 / std::tan(35 * M_PI / 180);
+  CHECK(coverage(round.image) == doctest::Approx(0.5 * H * H * cot + cot * (t * t - d * d) / 6).epsilon(0.002));
+  CHECK(round.apexY == doctest::Approx(round.flankApexY + d / 2));
+  CHECK(round.straightTopY == doctest::Approx(round.flankApexY + d));
+  CHECK(round.straightBottomY == doctest::Approx(round.baseY - t));
+  // Without a cap the truth is the triangle's.
+  CHECK(sharp.apexY == sharp.flankApexY);
+  CHECK(sharp.straightTopY == sharp.apexY);
+  CHECK(sharp.straightBottomY == sharp.baseY);
+}
+
+TEST_CASE("synthetic heap: photo-like knobs are deterministic, change the picture and are checked") {
+  image::SyntheticHeapOptions o;
+  o.width = 480, o.height = 360;
+  const cv::Mat plain = image::drawSyntheticHeap(o).image;
+  o.seedOutline = true, o.seedLengthPx = 14, o.shadowOffsetPx = 12, o.plateLevel = 130, o.plateStreaks = 10;
+  o.textureAmplitude = 12, o.textureGrainPx = 3, o.jpegQuality = 85, o.capFraction = 0.2, o.toeFraction = 0.1;
+  const cv::Mat photo = image::drawSyntheticHeap(o).image;
+  CHECK(cv::norm(photo, image::drawSyntheticHeap(o).image, cv::NORM_INF) == 0);
+  CHECK(cv::norm(photo, plain, cv::NORM_L1) > 100.0 * o.width * o.height / 10);
+  for (auto bad : {&image::SyntheticHeapOptions::capFraction, &image::SyntheticHeapOptions::toeFraction,
+                   &image::SyntheticHeapOptions::shadowStrength}) {
+    auto b = o;
+    b.*bad = 1.0;
+    CHECK_THROWS_AS(image::drawSyntheticHeap(b), std::invalid_argument);
+  }
+  auto b = o;
+  b.jpegQuality = 101;
+  CHECK_THROWS_AS(image::drawSyntheticHeap(b), std::invalid_argument);
+  b = o;
+  b.textureGrainPx = 0.5;
+  CHECK_THROWS_AS(image::drawSyntheticHeap(b), std::invalid_argument);
+}
