@@ -73,8 +73,10 @@ void runRender(RenderCommandOptions o) {
     if (!o.json) {
       std::cout << std::fixed << std::setprecision(2);
       for (const auto& v : views.views)
-        std::cout << "view " << azimuthLabel(v.azimuthDeg) << "°: left " << v.measurement.leftDeg << "°, right "
-                  << v.measurement.rightDeg << "°, mean " << v.measurement.meanDeg << "°\n";
+        std::cout << "view " << azimuthLabel(v.azimuthDeg) << "°: left " << v.measurement.leftDeg << " ± "
+                  << v.measurement.left.angleSeDeg << "°, right " << v.measurement.rightDeg << " ± "
+                  << v.measurement.right.angleSeDeg << "°, mean " << v.measurement.meanDeg << " ± "
+                  << v.measurement.meanSeDeg << "°\n";
       std::cout << "mean of " << views.views.size() << " view(s): " << views.meanDeg << "° (spread " << views.spreadDeg
                 << "°)\n";
     }

@@ -11,8 +11,14 @@ namespace repose::cli {
 namespace {
 
 nlohmann::ordered_json sideJson(const image::SideFit& f) {
-  return {{"angle_deg", f.angleDeg}, {"slope", f.slope},  {"intercept_px", f.intercept}, {"r2", f.r2},
-          {"rms_px", f.rmsPx},       {"points", f.points}};
+  return {{"angle_deg", f.angleDeg},
+          {"angle_se_deg", f.angleSeDeg},
+          {"slope", f.slope},
+          {"slope_se", f.slopeSe},
+          {"intercept_px", f.intercept},
+          {"r2", f.r2},
+          {"rms_px", f.rmsPx},
+          {"points", f.points}};
 }
 
 nlohmann::ordered_json statsJson(const std::vector<double>& v) {
@@ -74,6 +80,7 @@ nlohmann::ordered_json measureReportJson(const std::vector<PhotoResult>& results
                                 {"left_deg", m.leftDeg},
                                 {"right_deg", m.rightDeg},
                                 {"mean_deg", m.meanDeg},
+                                {"mean_se_deg", m.meanSeDeg},
                                 {"left", sideJson(m.left)},
                                 {"right", sideJson(m.right)},
                                 {"heap_height_px", m.heightPx},
@@ -102,19 +109,25 @@ nlohmann::ordered_json measureReportJson(const std::vector<PhotoResult>& results
 }
 
 std::string measureReportCsv(const std::vector<PhotoResult>& results, PxPerMm pxPerMm) {
+  std::vector<std::string> header = {"file",        "left_deg",     "right_deg",  "mean_deg",
+                                     "left_se_deg", "right_se_deg", "mean_se_deg"};
+  for (const char* side : {"left", "right"})
+    for (const char* column : {"_slope", "_r2", "_rms_px", "_points"}) header.push_back(std::string(side) + column);
+  header.insert(header.end(), {"heap_height_px", "base_width_px"});
+  if (pxPerMm) header.insert(header.end(), {"heap_height_mm", "base_width_mm"});
+  header.insert(header.end(), {"base_y_px", "plate_found", "warnings", "error"});
   std::ostringstream out;
-  out << "file,left_deg,right_deg,mean_deg,left_slope,left_r2,left_rms_px,left_points,right_slope,right_r2,"
-         "right_rms_px,right_points,heap_height_px,base_width_px,";
-  if (pxPerMm) out << "heap_height_mm,base_width_mm,";
-  out << "base_y_px,plate_found,warnings,error\n";
+  out << joined(header, ",") << '\n';
   for (const auto& r : results) {
     out << csvCell(r.file) << ',';
     if (!r.measurement) {
-      out << std::string(pxPerMm ? 18 : 16, ',') << csvCell(r.error) << '\n';
+      // Every column but the file and the error left empty.
+      out << std::string(header.size() - 2, ',') << csvCell(r.error) << '\n';
       continue;
     }
     const auto& m = *r.measurement;
-    out << number(m.leftDeg) << ',' << number(m.rightDeg) << ',' << number(m.meanDeg) << ',';
+    for (double v : {m.leftDeg, m.rightDeg, m.meanDeg, m.left.angleSeDeg, m.right.angleSeDeg, m.meanSeDeg})
+      out << number(v) << ',';
     for (const auto* s : {&m.left, &m.right})
       out << number(s->slope) << ',' << number(s->r2) << ',' << number(s->rmsPx) << ',' << s->points << ',';
     out << number(m.heightPx) << ',' << number(m.baseWidthPx) << ',';
@@ -130,8 +143,10 @@ void printMeasureTable(std::ostream& out, const std::vector<PhotoResult>& result
   int width = 4;
   for (const auto& r : results) width = std::max(width, static_cast<int>(r.file.size()));
   char line[512];
-  std::snprintf(line, sizeof line, "%-*s %8s %8s %8s %8s %8s %9s %9s\n", width, "file", "left deg", "right", "mean",
-                "R2 left", "R2 right", (std::string("height ") + unit).c_str(), (std::string("width ") + unit).c_str());
+  // "±" is two bytes: the angle cells are padded to 14 bytes for 13 characters.
+  std::snprintf(line, sizeof line, "%-*s  %-14s %-14s %-14s %8s %8s %10s %10s\n", width, "file", "left deg ±SE",
+                "right deg ±SE", "mean deg ±SE", "R2 left", "R2 right", (std::string("height ") + unit).c_str(),
+                (std::string("width ") + unit).c_str());
   out << line;
   for (const auto& r : results) {
     if (!r.measurement) {
@@ -139,8 +154,12 @@ void printMeasureTable(std::ostream& out, const std::vector<PhotoResult>& result
       continue;
     }
     const auto& m = *r.measurement;
-    std::snprintf(line, sizeof line, "%-*s %8.2f %8.2f %8.2f %8.4f %8.4f %9.1f %9.1f\n", width, r.file.c_str(),
-                  m.leftDeg, m.rightDeg, m.meanDeg, m.left.r2, m.right.r2, m.heightPx * scale, m.baseWidthPx * scale);
+    // Each angle with its standard error: "21.35 ±0.12".
+    const auto angle = [](double deg, double se) { return number(deg, "%.2f") + " ±" + number(se, "%.2f"); };
+    std::snprintf(line, sizeof line, "%-*s  %-14s %-14s %-14s %8.4f %8.4f %10.1f %10.1f\n", width, r.file.c_str(),
+                  angle(m.leftDeg, m.left.angleSeDeg).c_str(), angle(m.rightDeg, m.right.angleSeDeg).c_str(),
+                  angle(m.meanDeg, m.meanSeDeg).c_str(), m.left.r2, m.right.r2, m.heightPx * scale,
+                  m.baseWidthPx * scale);
     out << line;
     for (const auto& w : m.warnings) out << "    warning: " << w << '\n';
   }

@@ -24,8 +24,9 @@ struct PhotoResult {
 /// Scale for the millimetre columns; unset = pixels only.
 using PxPerMm = std::optional<double>;
 
-/// {"results":[...],"summary":{...}}: each result {"file","left_deg","right_deg","mean_deg",
-/// "left":{...},"right":{...},"heap_height_px","base_width_px",["heap_height_mm","base_width_mm"],
+/// {"results":[...],"summary":{...}}: each result {"file","left_deg","right_deg","mean_deg","mean_se_deg",
+/// "left":{"angle_deg","angle_se_deg","slope","slope_se","intercept_px","r2","rms_px","points"},
+/// "right":{...},"heap_height_px","base_width_px",["heap_height_mm","base_width_mm"],
 /// "base_y_px","apex_y_px","fit_window_y_px":[top,bottom],"plate_found","dark_heap","threshold",
 /// "warnings":[...]} or {"file","error"}; summary {"n","failed","left_deg"|"right_deg"|"mean_deg":
 /// {"n","mean","sd","min","max"}} (sd null for n < 2, all null for n = 0).
@@ -34,7 +35,8 @@ nlohmann::ordered_json measureReportJson(const std::vector<PhotoResult>& results
 /// One CSV row per photo, header first; failed photos have only `file` and `error`.
 std::string measureReportCsv(const std::vector<PhotoResult>& results, PxPerMm pxPerMm);
 
-/// A table of the photos, their warnings and errors, and the summary.
+/// A table of the photos (each angle with its standard error), their warnings and errors, and the
+/// summary.
 void printMeasureTable(std::ostream& out, const std::vector<PhotoResult>& results, PxPerMm pxPerMm);
 
 }  // namespace repose::cli

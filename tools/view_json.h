@@ -7,7 +7,8 @@
 namespace repose::cli {
 
 /// The image measurement of a simulated heap as it goes into result.json:
-///   {"views": [{"azimuth_deg", "left_deg", "right_deg", "mean_deg", "left_r2", "right_r2",
+///   {"views": [{"azimuth_deg", "left_deg", "right_deg", "mean_deg", "left_se_deg", "right_se_deg",
+///               "mean_se_deg", "left_r2", "right_r2",
 ///               "height_px", "base_width_px", "warnings"}, ...],
 ///    "mean_deg", "left_mean_deg", "right_mean_deg", "spread_deg"}
 nlohmann::json viewsToJson(const image::MultiViewMeasurement& m);

@@ -1,3 +1,4 @@
+#include <numbers>
 #include <stdexcept>
 
 #include "repose/image/heap_stages.h"
@@ -58,7 +59,16 @@ SideFit fitSide(std::span<const cv::Point2d> points, FitMethod method) {
     throw std::runtime_error("too few boundary points in the fit window (" + std::to_string(points.size()) +
                              ", need 5)");
   const LineFit f = method == FitMethod::huber ? fitHuber(points) : fitLeastSquares(points);
-  return {reposeAngleDeg(f.slope), f.slope, f.intercept, f.r2, f.rmsResidual, f.points};
+  SideFit s;
+  s.angleDeg = reposeAngleDeg(f.slope);
+  s.angleSeDeg = f.slopeSe / (1 + f.slope * f.slope) * 180 / std::numbers::pi;
+  s.slope = f.slope;
+  s.slopeSe = f.slopeSe;
+  s.intercept = f.intercept;
+  s.r2 = f.r2;
+  s.rmsPx = f.rmsResidual;
+  s.points = f.points;
+  return s;
 }
 
 }  // namespace image

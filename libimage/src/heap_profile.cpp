@@ -127,6 +127,7 @@ HeapMeasurement measureHeap(const cv::Mat& image, const MeasureOptions& o) {
   r.leftDeg = r.left.angleDeg;
   r.rightDeg = r.right.angleDeg;
   r.meanDeg = (r.leftDeg + r.rightDeg) / 2;  // the paper's ρ0: the mean of both sides
+  r.meanSeDeg = 0.5 * std::hypot(r.left.angleSeDeg, r.right.angleSeDeg);
   r.leftBoundary = bounds.left;
   r.rightBoundary = bounds.right;
 

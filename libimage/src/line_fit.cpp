@@ -1,6 +1,8 @@
 #include "repose/image/line_fit.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
@@ -8,6 +10,26 @@
 #include <opencv2/imgproc.hpp>
 
 namespace image {
+
+namespace {
+
+// The residuals' lag-1 autocorrelation and the slope's standard error (line_fit.h gives the formula).
+void addSlopeError(LineFit& fit, const std::vector<double>& residuals, double sxx) {
+  double sse = 0, lag1 = 0;
+  for (std::size_t i = 0; i < residuals.size(); ++i) {
+    sse += residuals[i] * residuals[i];
+    if (i > 0) lag1 += residuals[i] * residuals[i - 1];
+  }
+  fit.residualLag1 = sse > 0 ? std::clamp(lag1 / sse, 0.0, 0.99) : 0;
+  const double n = static_cast<double>(residuals.size());
+  if (residuals.size() < 3) {
+    fit.slopeSe = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  fit.slopeSe = std::sqrt(sse / (n - 2) / sxx) * std::sqrt((1 + fit.residualLag1) / (1 - fit.residualLag1));
+}
+
+}  // namespace
 
 LineFit fitLeastSquares(std::span<const cv::Point2d> points) {
   const auto n = static_cast<double>(points.size());
@@ -26,14 +48,18 @@ LineFit fitLeastSquares(std::span<const cv::Point2d> points) {
   fit.slope = sxy / sxx;
   fit.intercept = my - fit.slope * mx;
   // Residuals summed directly: syy − k·sxy cancels catastrophically on near-exact lines.
+  std::vector<double> residuals;
+  residuals.reserve(points.size());
   double sse = 0;
   for (const auto& p : points) {
     const double r = p.y - (my + fit.slope * (p.x - mx));
+    residuals.push_back(r);
     sse += r * r;
   }
   fit.r2 = syy > 0 ? 1 - sse / syy : 1;
   fit.rmsResidual = std::sqrt(sse / n);
   fit.points = static_cast<int>(points.size());
+  addSlopeError(fit, residuals, sxx);
   return fit;
 }
 
@@ -52,15 +78,20 @@ LineFit fitHuber(std::span<const cv::Point2d> points) {
   LineFit fit;
   fit.slope = line[1] / line[0];
   fit.intercept = my + line[3] - fit.slope * (mx + line[2]);
-  double sse = 0, syy = 0;
+  std::vector<double> residuals;
+  residuals.reserve(points.size());
+  double sse = 0, syy = 0, sxx = 0;
   for (const auto& p : points) {
     const double r = p.y - (fit.slope * p.x + fit.intercept);
+    residuals.push_back(r);
     sse += r * r;
     syy += (p.y - my) * (p.y - my);
+    sxx += (p.x - mx) * (p.x - mx);
   }
   fit.r2 = syy > 0 ? 1 - sse / syy : 1;
   fit.rmsResidual = std::sqrt(sse / static_cast<double>(points.size()));
   fit.points = static_cast<int>(points.size());
+  addSlopeError(fit, residuals, sxx);
   return fit;
 }
 

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -61,6 +62,13 @@ TEST_CASE("measure command: JSON results and Table-5 summary of a batch") {
     CHECK(std::abs(e["right_deg"].get<double>() - right[i]) < 0.2);
     CHECK(e["left"]["points"].get<int>() > 50);
     CHECK(e["left"]["r2"].get<double>() > 0.999);
+    // Each side's standard error by the delta method on its slope's, and the mean's from both.
+    const double k = e["left"]["slope"], seK = e["left"]["slope_se"];
+    CHECK(seK > 0);
+    CHECK(e["left"]["angle_se_deg"].get<double>() == doctest::Approx(seK / (1 + k * k) * 180 / M_PI));
+    CHECK(e["mean_se_deg"].get<double>() ==
+          doctest::Approx(
+              0.5 * std::hypot(e["left"]["angle_se_deg"].get<double>(), e["right"]["angle_se_deg"].get<double>())));
     means.push_back(e["mean_deg"].get<double>());
   }
   CHECK(j["results"][1]["plate_found"] == true);
@@ -115,6 +123,9 @@ TEST_CASE("measure command: bad files fail one by one, the batch goes on, exit c
   CHECK(table.cell(1, table.columnIndex("error")).find("not an image file") != std::string::npos);
   CHECK(table.nonEmptyNumbers("right_deg").size() == 1);
   CHECK(std::abs(table.nonEmptyNumbers("right_deg")[0] - 31) < 0.2);
+  CHECK(table.nonEmptyNumbers("right_se_deg")[0] ==
+        doctest::Approx(j["results"][5]["right"]["angle_se_deg"].get<double>()).epsilon(1e-5));
+  CHECK(table.nonEmptyNumbers("mean_se_deg").size() == 1);
 }
 
 TEST_CASE("measure command: directories, overlays, debug stages and millimetres") {
@@ -149,6 +160,12 @@ TEST_CASE("measure command: human table by default, options change the fit") {
   REQUIRE(r.exitCode == 0);
   CHECK(r.out.find("a.png") != std::string::npos);
   CHECK(r.out.find("26.0") != std::string::npos);
+  // Every angle column says what it holds, and each angle comes with its standard error.
+  CHECK(r.out.rfind("file", 0) == 0);
+  for (const char* header : {"left deg ±SE", "right deg ±SE", "mean deg ±SE"})
+    CHECK(r.out.substr(0, r.out.find('\n')).find(header) != std::string::npos);
+  const auto row = r.out.substr(r.out.find('\n') + 1);
+  CHECK(std::count(row.begin(), row.begin() + static_cast<long>(row.find('\n')), '\xb1') == 3);
   CHECK(r.out.find("n = 1") != std::string::npos);
   r = runRepose("measure " + q(a) + " --fit huber --threshold triangle --fit-from 0.2 --fit-to 0.5 --json");
   REQUIRE(r.exitCode == 0);

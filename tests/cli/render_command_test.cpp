@@ -1,3 +1,4 @@
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -69,6 +70,10 @@ TEST_CASE("repose render --measure --json reports every view and the mean") {
   for (const auto& v : j["image"]["views"]) {
     CHECK(std::abs(v["left_deg"].get<double>() - 32) < 0.5);
     CHECK(std::abs(v["right_deg"].get<double>() - 32) < 0.5);
+    CHECK(v["left_se_deg"].get<double>() > 0);
+    CHECK(v["right_se_deg"].get<double>() > 0);
+    CHECK(v["mean_se_deg"].get<double>() ==
+          doctest::Approx(0.5 * std::hypot(v["left_se_deg"].get<double>(), v["right_se_deg"].get<double>())));
   }
   CHECK(std::abs(j["image"]["mean_deg"].get<double>() - 32) < 0.5);
   CHECK(j["files"][0]["file"] == (s.dir / "heap_0.png").string());

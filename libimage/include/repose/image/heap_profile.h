@@ -73,8 +73,14 @@ struct MeasureOptions {
 struct SideFit {
   /// Repose angle of this side [deg]: atan|slope|·180/π (eq. 16).
   double angleDeg = 0;
+  /// Standard error of angleDeg [deg] from the fit's residuals: slopeSe / (1 + slope²) in radians
+  /// (the delta method on eq. 16). It measures how well the window's boundary points pin the line
+  /// (a rough outline of big seeds, few points), not a bias of the window on a curved flank.
+  double angleSeDeg = 0;
   /// dy/dx of the fitted line in image coordinates (left side < 0, right side > 0 for a heap).
   double slope = 0;
+  /// Standard error of the slope from the residuals (LineFit::slopeSe).
+  double slopeSe = 0;
   /// y of the fitted line at x = 0 [px].
   double intercept = 0;
   /// Coefficient of determination of y on x over the fit window.
@@ -93,6 +99,9 @@ struct HeapMeasurement {
   double rightDeg = 0;
   /// Mean of the two sides [deg] (the paper's ρ0).
   double meanDeg = 0;
+  /// Standard error of meanDeg [deg]: ½·√(SE_left² + SE_right²), the sides' outlines being
+  /// independent.
+  double meanSeDeg = 0;
   /// Line fits per side.
   SideFit left, right;
   /// Base line row [px]: the first row below the heap (plate top edge or floor).
