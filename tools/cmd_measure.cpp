@@ -29,7 +29,8 @@ struct MeasureCommandOptions {
   std::string threshold = "otsu", polarity = "auto", fit = "ols";
   double thresholdValue = 128, adaptiveOffset = 0;
   int adaptiveBlockPx = 0, closeKernelPx = 0;
-  double fitFrom = 0.1, fitTo = 0.6;
+  // The library's window: photos, renders and the heap config's /measure/window_* share it.
+  double fitFrom = image::MeasureOptions{}.fitFrom, fitTo = image::MeasureOptions{}.fitTo;
   std::optional<int> baseY;
   std::string roi;
 };

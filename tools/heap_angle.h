@@ -14,8 +14,8 @@ namespace repose::cli {
 /// the base). A vertical plane at azimuth φ has its right side at φ and its left side at φ + 180°,
 /// as a camera looking along φ + 90° would see them.
 struct HeapAngleOptions {
-  double windowLow = 0.1;   ///< lower edge of the fit window, fraction of the heap height
-  double windowHigh = 0.6;  ///< upper edge, > windowLow
+  double windowLow = 0.15;  ///< lower edge of the fit window, fraction of the heap height
+  double windowHigh = 0.8;  ///< upper edge, > windowLow
   int slices = 8;           ///< viewing planes over 180°, each side a wedge of 180°/slices
   double binWidth = 0;      ///< radial bin [m]; 0 = the mean sphere diameter
   double baseZ = 0;         ///< height of the plate [m]

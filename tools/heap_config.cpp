@@ -27,7 +27,7 @@ constexpr const char* kDefaults = R"json({
     "settle": {"ke_per_particle_j": 1e-9, "min_time_s": 0.1, "max_time_s": 3.0},
     "heap_settle": {"ke_per_particle_j": 1e-9, "min_time_s": 0.2, "max_time_s": 5.0}
   },
-  "measure": {"window_low": 0.1, "window_high": 0.6, "azimuth_slices": 8},
+  "measure": {"window_low": 0.15, "window_high": 0.8, "azimuth_slices": 8},
   "output": {"vtk_series": false, "vtk_interval_s": 0.02, "render": true, "views_deg": [0, 45, 90, 135],
              "px_per_mm": 8}
 })json";

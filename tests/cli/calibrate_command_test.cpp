@@ -307,13 +307,20 @@ TEST_CASE("calibrate: a verification round that misses moves the point by the of
   c["surface"] = {{"design", "grid"}};
   c["verification"] = {{"repeats", 3}, {"rounds", 2}, {"tolerance_pct", 1e-6}};
   // Near the middle of what the tiny heap gives over A's range (the surface grid's means span
-  // about 17.3–20.0° since the seeds' mass properties are scaled from their base's and the heap is
-  // measured in one plane, 15.7–18.5° after the twelfth session's change of the bodies' order in
-  // memory, 15–20° after the eleventh's and 12–17° before: a 150-seed heap is chaotic, and the
-  // last bits of every run changed), so that the target moved by the first round's offset (a few
-  // degrees with 3 tiny heaps) stays in reach. At 17.5° the first round's offset once took it out
-  // of reach of the 15.7–18.5° surface.
-  c["target"]["mean_deg"] = 18.7;
+  // about 17.9–23.1° since the fit window is 0.15–0.8 of the heap height: the window leaves out
+  // more of the tiny mound's flat toe and reads higher; 17.3–20.0° with 0.1–0.6, once the seeds'
+  // mass properties were scaled from their base's and the heap measured in one plane, 15.7–18.5°
+  // after the twelfth session's change of the bodies' order in memory, 15–20° after the
+  // eleventh's and 12–17° before: a 150-seed heap is chaotic, and the last bits of every run
+  // changed), so that the target moved by the first round's offset (a few degrees with 3 tiny
+  // heaps) stays in reach. At 17.5° the first round's offset once took it out of reach of the
+  // 15.7–18.5° surface, and 18.7° below the 17.9–23.1° one. That surface has its minimum inside
+  // the range (near A = 0.38), so a target has a root on either side: the low-A one is asked for
+  // (the grid's heap at A = 0.3 read 20.3°); on the high-A side the verification heaps scattered
+  // (9.7–19.2° at A = 0.47) and their offset took the second target out of reach (19.5° measured
+  // 15.9°, 20.5° measured 13.7°).
+  c["target"]["mean_deg"] = 19.5;
+  c["solve"] = {{"closest_to", {{"A", 0.3}}}};
   // 150 seeds make a heap so small that one fill in a few has too few profile points on a side
   // to measure; this test is about the rounds, so such a run is left out, not fatal.
   c["on_failure"] = "continue";
@@ -328,7 +335,7 @@ TEST_CASE("calibrate: a verification round that misses moves the point by the of
   CHECK(second != first);
   // The second point is where the surface predicts the target less the first round's offset.
   const double offset = rounds[0]["mean_deg"].get<double>() - rounds[0]["predicted_deg"].get<double>();
-  CHECK(rounds[1]["predicted_deg"].get<double>() == doctest::Approx(18.7 - offset).epsilon(1e-6));
+  CHECK(rounds[1]["predicted_deg"].get<double>() == doctest::Approx(19.5 - offset).epsilon(1e-6));
   // The report's verification and the calibrated config are the last round's: seeds 1004–1006,
   // less any run of that round left out (failed_runs names it by its index in the stage).
   json seeds = json::array();
@@ -369,9 +376,11 @@ TEST_CASE("calibrate: the surface grid reuses the ascent's runs even where centr
   // test is about. The grid lies around the ascent step nearest the target, so the range moves
   // with the target and with the solver's last bits: its run means were 16.9–19.9° after the
   // eleventh session's change (the 16.5° of before fell below it), and 18.1–23.5° after the
-  // twelfth's, whose fitted surface still reaches 18.0° (20.5° moves the grid to 14.7–20.1°,
-  // which does not reach it).
-  c["target"]["mean_deg"] = 18.0;
+  // twelfth's, whose fitted surface still reaches 18.0° (20.5° moved the grid to 14.7–20.1°,
+  // which did not reach it). With the fit window 0.15–0.8 the ascent's six heaps read 19.6, 20.2,
+  // 20.5, 23.6, 20.7 and 13.0° (the window leaves out more of the flat toe): 18.0° lies below all
+  // of them, 20.0° is nearest the second step, whose grid (19.6–20.5°) reaches it.
+  c["target"]["mean_deg"] = 20.0;
   c["surface"] = {{"design", "grid"}};
   c["verification"] = {{"skip", true}};
   const auto workdir = dir / "w";

@@ -12,7 +12,10 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "csv_table.h"
+#include "heap_angle.h"
+#include "heap_config.h"
 #include "repose/doe/stats_describe.h"
+#include "repose/image/heap_profile.h"
 #include "repose/image/photo_file.h"
 #include "repose/image/synthetic_heap.h"
 #include "run_command.h"
@@ -209,4 +212,20 @@ TEST_CASE("measure command: the synthetic sample photos measure to their ground 
     CHECK(std::abs((*found)["left_deg"].get<double>() - left[i]) < 0.5);
     CHECK(std::abs((*found)["right_deg"].get<double>() - right[i]) < 0.5);
   }
+}
+
+TEST_CASE("measure command: photos, rendered heaps and the geometric angle share one default fit window") {
+  const image::MeasureOptions library;
+  const auto& config = repose::cli::heapConfigDefaults()["measure"];
+  CHECK(config["window_low"].get<double>() == library.fitFrom);
+  CHECK(config["window_high"].get<double>() == library.fitTo);
+  const repose::cli::HeapAngleOptions geometric;
+  CHECK(geometric.windowLow == library.fitFrom);
+  CHECK(geometric.windowHigh == library.fitTo);
+  // The window docs/IMAGE.md chose on synthetic photos (tests/image/photo_accuracy_test.cpp).
+  CHECK(library.fitFrom == 0.15);
+  CHECK(library.fitTo == 0.8);
+  const auto help = runRepose("measure --help").out;
+  CHECK(help.find("--fit-from FLOAT=0.15 ") != std::string::npos);
+  CHECK(help.find("--fit-to FLOAT=0.8 ") != std::string::npos);
 }

@@ -56,9 +56,12 @@ struct MeasureOptions {
   /// Side [px] of the square closing kernel, ≥ 1; 0 = 0.5 % of the shorter image side (odd, ≥ 3).
   int closeKernelPx = 0;
   /// Lower edge of the fit window as a fraction of the heap height above the base, in [0, 1).
-  double fitFrom = 0.1;
+  /// The default 0.15–0.8 was chosen from 36 windows on 384 synthetic photos of sharp and rounded
+  /// heaps: of those within 10 % of the lowest RMS error, the one with the smallest worst error
+  /// (docs/IMAGE.md, "The fit window").
+  double fitFrom = 0.15;
   /// Upper edge of the fit window as a fraction of the heap height above the base, in (fitFrom, 1].
-  double fitTo = 0.6;
+  double fitTo = 0.8;
   /// Line fit per side.
   FitMethod fit = FitMethod::leastSquares;
   /// Image row of the base line (plate or floor top edge) [px]; unset = detect it.
