@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   g++ cmake ninja-build pkg-config
-  libopencv-dev libeigen3-dev libgsl-dev libosmesa6-dev
+  libopencv-dev libpng-dev libjpeg62-turbo-dev libeigen3-dev libgsl-dev libosmesa6-dev
   nlohmann-json3-dev doctest-dev libcli11-dev libassimp-dev
   libbenchmark-dev gnuplot-nox
   slurm-wlm munge

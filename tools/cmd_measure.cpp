@@ -88,7 +88,8 @@ PhotoResult measureOne(const PhotoInput& input, image::MeasureOptions options, c
   PhotoResult r{input.path.string(), std::nullopt, input.error};
   if (!input.error.empty()) return r;
   try {
-    const cv::Mat photo = image::readPhoto(input.path);
+    const image::Photo file = image::loadPhoto(input.path);
+    const cv::Mat& photo = file.image;
     if (!o.debugDir.empty()) {
       const auto dir = std::filesystem::path(o.debugDir) / stem;
       options.onStage = [dir](const std::string& name, const cv::Mat& img) {
@@ -100,6 +101,8 @@ PhotoResult measureOne(const PhotoInput& input, image::MeasureOptions options, c
     } catch (const std::exception& e) {
       throw std::runtime_error(r.file + ": " + e.what());
     }
+    // What the decoder read past comes first: it may explain any other warning.
+    r.measurement->warnings.insert(r.measurement->warnings.begin(), file.warnings.begin(), file.warnings.end());
     if (!o.overlayDir.empty())
       writeImageAtomically(std::filesystem::path(o.overlayDir) / (stem + ".overlay.png"),
                            image::drawMeasurementOverlay(photo, *r.measurement));

@@ -49,9 +49,11 @@ std::vector<PhotoResult> measureTargetPhotos(const std::vector<std::string>& pat
     PhotoResult r{input.path.string(), std::nullopt, input.error};
     if (r.error.empty()) {
       try {
-        r.measurement = image::measureHeap(image::readPhoto(input.path));
+        const image::Photo photo = image::loadPhoto(input.path);
+        r.measurement = image::measureHeap(photo.image);
+        r.measurement->warnings.insert(r.measurement->warnings.begin(), photo.warnings.begin(), photo.warnings.end());
       } catch (const std::exception& e) {
-        // readPhoto names the file; measureHeap does not.
+        // loadPhoto names the file; measureHeap does not.
         r.error = std::string(e.what()).rfind(r.file, 0) == 0 ? e.what() : r.file + ": " + e.what();
       }
     }

@@ -229,3 +229,71 @@ TEST_CASE("measure command: photos, rendered heaps and the geometric angle share
   CHECK(help.find("--fit-from FLOAT=0.15 ") != std::string::npos);
   CHECK(help.find("--fit-to FLOAT=0.8 ") != std::string::npos);
 }
+
+TEST_CASE("measure command: damaged JPEG data is a warning of the photo, stderr carries only repose lines") {
+  // The review's reproduction (D13): 300 bytes zeroed at 60 % and at 70 % of a sample photo.
+  Scratch s;
+  std::ifstream in(std::filesystem::path(REPOSE_SOURCE_DIR) / "samples/photos/sh363-like-plate.jpg", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string files;
+  for (const int percent : {60, 70}) {
+    std::string damaged = bytes;
+    damaged.replace(damaged.size() * percent / 100, 300, 300, '\0');
+    const auto file = s.path("corrupt_" + std::to_string(percent) + ".jpg");
+    std::ofstream(file, std::ios::binary) << damaged;
+    // append() rather than " " + q(file): g++ 12 warns falsely (-Wrestrict) on the latter.
+    files.append(" ").append(q(file));
+  }
+  const auto r = runRepose("measure" + files + " --json");
+  CHECK(r.exitCode == 0);
+  CHECK(r.err.empty());
+  const auto j = nlohmann::json::parse(r.out);
+  for (const auto& e : j["results"]) {
+    REQUIRE(e["warnings"].size() >= 1);
+    CHECK(e["warnings"][0].get<std::string>().rfind("damaged JPEG data: ", 0) == 0);
+  }
+  const auto table = runRepose("measure" + files);
+  CHECK(table.err.empty());
+  CHECK(table.out.find("    warning: damaged JPEG data: ") != std::string::npos);
+}
+
+TEST_CASE("measure command: an image above 100 MP is refused from its header, naming the file and its size") {
+  // The review's bomb (D10) needs only its header: a PNG declaring 20000 x 20000 pixels.
+  Scratch s;
+  std::string png = "\x89PNG\r\n\x1a\n";
+  png += std::string("\0\0\0\x0dIHDR", 8) + std::string("\0\0\x4e\x20\0\0\x4e\x20\x08\0\0\0\0", 13);
+  png += std::string(4, '\0') + std::string("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  const auto file = s.path("huge.png");
+  std::ofstream(file, std::ios::binary) << png;
+  const auto r = runRepose("measure " + q(file));
+  CHECK(r.exitCode == 1);
+  CHECK(r.err == "repose: error: " + file +
+                     ": the image is 20000 x 20000 px (400 MP), more than the 100 MP a photo may have (refused before "
+                     "decoding)\nrepose: error: 1 of 1 photos could not be measured\n");
+}
+
+TEST_CASE("measure command: damaged PNG, BMP and PNM files fail with our own one-line errors only") {
+  Scratch s;
+  const auto good = s.photo("good.png", 28, 31);
+  std::ifstream in(good, std::ios::binary);
+  std::string png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  png[png.find("IDAT") + 200] ^= 0x55;  // the pixel data's checksum no longer matches
+  std::ofstream(s.path("crc.png"), std::ios::binary) << png;
+  std::vector<unsigned char> bmp;
+  cv::imencode(".bmp", cv::Mat(100, 200, CV_8UC3, cv::Scalar(9, 9, 9)), bmp);
+  std::ofstream(s.path("cut.bmp"), std::ios::binary).write(reinterpret_cast<const char*>(bmp.data()), 1000);
+  std::ofstream(s.path("cut.pgm"), std::ios::binary) << "P5\n200 100\n255\n" << std::string(50, '\x80');
+  const auto r = runRepose("measure " + q(s.path("crc.png")) + " " + q(s.path("cut.bmp")) + " " + q(s.path("cut.pgm")) +
+                           " --json");
+  CHECK(r.exitCode == 1);
+  std::istringstream err(r.err);
+  int lines = 0;
+  for (std::string line; std::getline(err, line); ++lines) CHECK(line.rfind("repose: error: ", 0) == 0);
+  CHECK(lines == 4);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["results"][0]["error"] ==
+        s.path("crc.png") + ": cannot decode the PNG data: it is damaged or uses a feature the decoder lacks");
+  CHECK(j["results"][1]["error"] ==
+        s.path("cut.bmp") + ": truncated BMP file (1000 of " + std::to_string(bmp.size()) + " bytes)");
+  CHECK(j["results"][2]["error"] == s.path("cut.pgm") + ": truncated PNM file (65 of 20015 bytes)");
+}
