@@ -34,6 +34,11 @@ struct RenderCommandOptions {
 
 void runRender(RenderCommandOptions o) {
   if (o.views.empty()) throw UsageError("--views: give at least one azimuth");
+  // Each view is written to a file named by its azimuth: a repeat would write one file twice.
+  for (std::size_t i = 0; i < o.views.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (o.views[i] == o.views[j])
+        throw UsageError("--views: azimuth " + azimuthLabel(o.views[i]) + " is given twice");
   std::string ext = o.output.extension().string();
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (ext != ".png")

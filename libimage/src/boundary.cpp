@@ -54,6 +54,13 @@ std::vector<cv::Point2d> cropToFitWindow(const std::vector<cv::Point2d>& boundar
   return kept;
 }
 
+std::vector<cv::Point2d> insideImage(const std::vector<cv::Point2d>& boundary, int imageWidth) {
+  std::vector<cv::Point2d> kept;
+  for (const auto& p : boundary)
+    if (p.x > 0 && p.x < imageWidth - 1) kept.push_back(p);
+  return kept;
+}
+
 SideFit fitSide(std::span<const cv::Point2d> points, FitMethod method) {
   if (points.size() < 5)
     throw std::runtime_error("too few boundary points in the fit window (" + std::to_string(points.size()) +

@@ -115,15 +115,21 @@ HeapMeasurement measureHeap(const cv::Mat& image, const MeasureOptions& o) {
   // Rows of the window: heights from·H … to·H above the base line at baseY − 0.5.
   r.fitBottomY = static_cast<int>(std::floor(base.y - 0.5 - o.fitFrom * r.heightPx));
   r.fitTopY = static_cast<int>(std::ceil(base.y - 0.5 - o.fitTo * r.heightPx));
-  const auto leftPts = cropToFitWindow(bounds.left, base.y, bounds.apexY, o.fitFrom, o.fitTo);
-  const auto rightPts = cropToFitWindow(bounds.right, base.y, bounds.apexY, o.fitFrom, o.fitTo);
+  const auto leftWindow = cropToFitWindow(bounds.left, base.y, bounds.apexY, o.fitFrom, o.fitTo);
+  const auto rightWindow = cropToFitWindow(bounds.right, base.y, bounds.apexY, o.fitFrom, o.fitTo);
+  const auto leftPts = insideImage(leftWindow, heap.cols), rightPts = insideImage(rightWindow, heap.cols);
   if (o.onStage) o.onStage("g-profile", drawProfile(heap, bounds, r.fitTopY, r.fitBottomY));
-  try {
-    r.left = fitSide(leftPts, o.fit);
-    r.right = fitSide(rightPts, o.fit);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string("no heap found: ") + e.what());
-  }
+  // A line fit refuses points that all share one x: a side that is vertical in the window.
+  const auto fit = [&](const std::vector<cv::Point2d>& points, const char* side) {
+    try {
+      return fitSide(points, o.fit);
+    } catch (const std::invalid_argument&) {
+      throw std::runtime_error(std::string("no heap found: the ") + side +
+                               " side of the shape is vertical (a box, a wall or a column, not a heap's slope)");
+    }
+  };
+  r.left = fit(leftPts, "left");
+  r.right = fit(rightPts, "right");
   r.leftDeg = r.left.angleDeg;
   r.rightDeg = r.right.angleDeg;
   r.meanDeg = (r.leftDeg + r.rightDeg) / 2;  // the paper's ρ0: the mean of both sides
@@ -136,14 +142,25 @@ HeapMeasurement measureHeap(const cv::Mat& image, const MeasureOptions& o) {
                          " deg (> 5 deg)");
   if (r.left.r2 < 0.95) r.warnings.push_back("left fit R^2 = " + formatDeg(r.left.r2) + " < 0.95");
   if (r.right.r2 < 0.95) r.warnings.push_back("right fit R^2 = " + formatDeg(r.right.r2) + " < 0.95");
+  const std::size_t offLeft = leftWindow.size() - leftPts.size(), offRight = rightWindow.size() - rightPts.size();
   const bool touchesLeft = cv::countNonZero(heap.col(0)) > 0;
   const bool touchesRight = cv::countNonZero(heap.col(heap.cols - 1)) > 0;
-  if (touchesLeft || touchesRight)
+  if (offLeft > 0 || offRight > 0) {
+    const auto rows = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " row" : " rows"); };
+    r.warnings.push_back(std::string("the heap runs off the ") +
+                         (offLeft && offRight
+                              ? "left and right image borders: " + rows(offLeft) + " and " + rows(offRight)
+                          : offLeft ? "left image border: " + rows(offLeft)
+                                    : "right image border: " + rows(offRight)) +
+                         " of the fit window end at the border and are left out of the fit; its foot and the base "
+                         "line may not be in the picture");
+  } else if (touchesLeft || touchesRight) {
     r.warnings.push_back(std::string("heap touches the ") +
                          (touchesLeft && touchesRight ? "left and right"
                           : touchesLeft               ? "left"
                                                       : "right") +
                          " image border: the profile may be cut off");
+  }
   if (!o.baseY && !base.plateFound)
     r.warnings.push_back("no plate found: the base line is the heap's lowest row (give --base-y to set it)");
 

@@ -307,8 +307,9 @@ TEST_CASE("calibrate: a verification round that misses moves the point by the of
   c["surface"] = {{"design", "grid"}};
   c["verification"] = {{"repeats", 3}, {"rounds", 2}, {"tolerance_pct", 1e-6}};
   // Near the middle of what the tiny heap gives over A's range (the surface grid's means span
-  // about 17.9–23.1° since the fit window is 0.15–0.8 of the heap height: the window leaves out
-  // more of the tiny mound's flat toe and reads higher; 17.3–20.0° with 0.1–0.6, once the seeds'
+  // about 17.9–23.1° since the fit window is 0.15–0.8 of the heap height: its upper part, 0.6–0.8,
+  // reads steeper on the tiny mound (A = 0.4, seed 1: 17.35° in 0.1–0.6 and in 0.15–0.6, 17.89° in
+  // 0.1–0.8 and in 0.15–0.8); 17.3–20.0° with 0.1–0.6, once the seeds'
   // mass properties were scaled from their base's and the heap measured in one plane, 15.7–18.5°
   // after the twelfth session's change of the bodies' order in memory, 15–20° after the
   // eleventh's and 12–17° before: a 150-seed heap is chaotic, and the last bits of every run
@@ -378,8 +379,8 @@ TEST_CASE("calibrate: the surface grid reuses the ascent's runs even where centr
   // eleventh session's change (the 16.5° of before fell below it), and 18.1–23.5° after the
   // twelfth's, whose fitted surface still reaches 18.0° (20.5° moved the grid to 14.7–20.1°,
   // which did not reach it). With the fit window 0.15–0.8 the ascent's six heaps read 19.6, 20.2,
-  // 20.5, 23.6, 20.7 and 13.0° (the window leaves out more of the flat toe): 18.0° lies below all
-  // of them, 20.0° is nearest the second step, whose grid (19.6–20.5°) reaches it.
+  // 20.5, 23.6, 20.7 and 13.0°: 18.0° lies below all of them, 20.0° is nearest the second step,
+  // whose grid (19.6–20.5°) reaches it.
   c["target"]["mean_deg"] = 20.0;
   c["surface"] = {{"design", "grid"}};
   c["verification"] = {{"skip", true}};

@@ -96,38 +96,44 @@ TEST_CASE("measure command: bad files fail one by one, the batch goes on, exit c
     std::ofstream(s.path("cut.png"), std::ios::binary) << bytes.substr(0, bytes.size() / 3);
   }
   cv::imwrite(s.path("blank.png"), cv::Mat(480, 640, CV_8UC3, cv::Scalar(220, 220, 220)));
+  cv::Mat box(480, 640, CV_8UC3, cv::Scalar(220, 220, 220));
+  box(cv::Rect(200, 200, 240, 184)).setTo(cv::Scalar(40, 40, 40));
+  cv::imwrite(s.path("box.png"), box);
   const std::string csv = s.path("out/table.csv");
-  const auto r =
-      runRepose("measure " + q(s.path("missing.png")) + " " + q(s.path("notes.png")) + " " + q(s.path("empty.jpg")) +
-                " " + q(s.path("cut.png")) + " " + q(s.path("blank.png")) + " " + q(good) + " --json --csv " + q(csv));
+  const auto r = runRepose("measure " + q(s.path("missing.png")) + " " + q(s.path("notes.png")) + " " +
+                           q(s.path("empty.jpg")) + " " + q(s.path("cut.png")) + " " + q(s.path("blank.png")) + " " +
+                           q(s.path("box.png")) + " " + q(good) + " --json --csv " + q(csv));
   CHECK(r.exitCode == 1);
   const auto j = nlohmann::json::parse(r.out);
-  REQUIRE(j["results"].size() == 6);
+  REQUIRE(j["results"].size() == 7);
   CHECK(j["results"][0]["error"] == s.path("missing.png") + ": no such file");
   CHECK(j["results"][1]["error"].get<std::string>().find("not an image file") != std::string::npos);
   CHECK(j["results"][2]["error"] == s.path("empty.jpg") + ": empty file");
   CHECK(j["results"][3]["error"] == s.path("cut.png") + ": truncated PNG file (no IEND chunk)");
   CHECK(j["results"][4]["error"].get<std::string>().find("no heap found") != std::string::npos);
-  CHECK(std::abs(j["results"][5]["left_deg"].get<double>() - 28) < 0.2);
+  CHECK(j["results"][5]["error"] == s.path("box.png") +
+                                        ": no heap found: the left side of the shape is vertical (a box, a wall or a "
+                                        "column, not a heap's slope)");
+  CHECK(std::abs(j["results"][6]["left_deg"].get<double>() - 28) < 0.2);
   CHECK(j["summary"]["n"] == 1);
-  CHECK(j["summary"]["failed"] == 5);
+  CHECK(j["summary"]["failed"] == 6);
   CHECK(j["summary"]["mean_deg"]["sd"].is_null());
   // stderr: one line per failed file, each naming it, and the count.
   std::vector<std::string> lines;
   std::istringstream err(r.err);
   for (std::string line; std::getline(err, line);) lines.push_back(line);
-  REQUIRE(lines.size() == 6);
+  REQUIRE(lines.size() == 7);
   CHECK(lines[0] == "repose: error: " + s.path("missing.png") + ": no such file");
   CHECK(lines[3].find("cut.png") != std::string::npos);
-  CHECK(lines[5] == "repose: error: 5 of 6 photos could not be measured");
+  CHECK(lines[6] == "repose: error: 6 of 7 photos could not be measured");
   // The CSV has every file, the failed ones with their error.
   const auto table = repose::cli::CsvTable::read(csv);
-  REQUIRE(table.rowCount() == 6);
+  REQUIRE(table.rowCount() == 7);
   CHECK(table.cell(1, table.columnIndex("error")).find("not an image file") != std::string::npos);
   CHECK(table.nonEmptyNumbers("right_deg").size() == 1);
   CHECK(std::abs(table.nonEmptyNumbers("right_deg")[0] - 31) < 0.2);
   CHECK(table.nonEmptyNumbers("right_se_deg")[0] ==
-        doctest::Approx(j["results"][5]["right"]["angle_se_deg"].get<double>()).epsilon(1e-5));
+        doctest::Approx(j["results"][6]["right"]["angle_se_deg"].get<double>()).epsilon(1e-5));
   CHECK(table.nonEmptyNumbers("mean_se_deg").size() == 1);
 }
 

@@ -99,6 +99,11 @@ TEST_CASE("repose render rejects bad state files with one line naming file and c
   CHECK(r.err == "repose: error: --output: renders are written as PNG, name a .png file (got '" +
                      (s.dir / "noext").string() + "')\n");
   CHECK_FALSE(fs::exists(s.dir / "h.png"));
+  // A repeated azimuth would write one file twice.
+  r = runRepose("render " + s.q(s.state) + " --views 0,45,0 -o " + s.q(s.dir / "h.png"));
+  CHECK(r.exitCode == 2);
+  CHECK(r.err == "repose: error: --views: azimuth 0 is given twice\n");
+  CHECK_FALSE(fs::exists(s.dir / "h_0.png"));
 }
 
 TEST_CASE("render view file names: azimuth joined to the stem, single view unchanged") {

@@ -145,3 +145,26 @@ TEST_CASE("measure heap: overlay is a colour copy with the fitted lines drawn") 
   CHECK(ov.type() == CV_8UC3);
   CHECK(cv::norm(ov, h.image, cv::NORM_L1) > 0);
 }
+
+TEST_CASE("measure heap: a box is no heap, said in words, not in the line fit's") {
+  cv::Mat box(480, 640, CV_8UC3, cv::Scalar(210, 210, 210));
+  cv::rectangle(box, cv::Rect(200, 200, 240, 184), cv::Scalar(40, 40, 40), cv::FILLED);
+  CHECK_THROWS_WITH_AS(image::measureHeap(box),
+                       "no heap found: the left side of the shape is vertical (a box, a wall or a column, not a "
+                       "heap's slope)",
+                       std::runtime_error);
+}
+
+TEST_CASE("measure heap: a heap running off both image borders is fitted on its outline only, and says so") {
+  // The flanks of a 30° heap 60 % of the image high reach the borders 61 rows into the window.
+  image::SyntheticHeapOptions s;
+  s.width = 640, s.height = 480, s.heightFraction = 0.6, s.plateLevel = 120;
+  s.leftDeg = 30, s.rightDeg = 32;
+  const auto m = image::measureHeap(image::drawSyntheticHeap(s).image);
+  CHECK(std::abs(m.leftDeg - 30) < 0.1);
+  CHECK(std::abs(m.rightDeg - 32) < 0.1);
+  CHECK(m.left.r2 > 0.999);
+  REQUIRE_FALSE(m.warnings.empty());
+  CHECK(m.warnings[0].rfind("the heap runs off the left and right image borders: ", 0) == 0);
+  CHECK(m.warnings[0].find("left out of the fit") != std::string::npos);
+}

@@ -66,6 +66,11 @@ Boundaries extractBoundaries(const cv::Mat& heapMask, const cv::Mat& gray, doubl
 std::vector<cv::Point2d> cropToFitWindow(const std::vector<cv::Point2d>& boundary, int baseY, int apexY, double from,
                                          double to);
 
+/// The boundary points that are the heap's outline, not the image's edge: where a heap runs off
+/// the picture, its outermost pixel in a row is the first or last column and the boundary point
+/// lies on the border (x = −0.5 or width − 0.5).
+std::vector<cv::Point2d> insideImage(const std::vector<cv::Point2d>& boundary, int imageWidth);
+
 /// A straight line through one side's boundary points; its angle by eq. 16.
 SideFit fitSide(std::span<const cv::Point2d> points, FitMethod method);
 
