@@ -126,11 +126,12 @@ void runMeasure(const MeasureCommandOptions& o) {
       std::cerr << "repose: error: " << results.back().error << '\n';
     }
   }
-  if (!o.csvFile.empty()) writeFileAtomically(o.csvFile, measureReportCsv(results, o.pxPerMm));
   if (o.json)
     std::cout << measureReportJson(results, o.pxPerMm).dump(2) << '\n';
   else
     printMeasureTable(std::cout, results, o.pxPerMm);
+  // After the report: a CSV file that cannot be written does not cost the measurements.
+  if (!o.csvFile.empty()) writeFileAtomically(o.csvFile, measureReportCsv(results, o.pxPerMm));
   if (failed > 0)
     throw std::runtime_error(std::to_string(failed) + " of " + std::to_string(results.size()) +
                              " photos could not be measured");

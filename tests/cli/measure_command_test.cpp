@@ -303,3 +303,15 @@ TEST_CASE("measure command: damaged PNG, BMP and PNM files fail with our own one
         s.path("cut.bmp") + ": truncated BMP file (1000 of " + std::to_string(bmp.size()) + " bytes)");
   CHECK(j["results"][2]["error"] == s.path("cut.pgm") + ": truncated PNM file (65 of 20015 bytes)");
 }
+
+TEST_CASE("measure command: a CSV file that cannot be written still leaves the report printed") {
+  Scratch s;
+  const auto a = s.photo("a.png", 26, 29);
+  std::filesystem::create_directories(s.path("adir"));
+  const auto r = runRepose("measure " + q(a) + " --csv " + q(s.path("adir")));
+  CHECK(r.exitCode == 1);
+  CHECK(r.out.find("a.png") != std::string::npos);
+  CHECK(r.out.find("n = 1") != std::string::npos);
+  CHECK(r.err.rfind("repose: error: " + s.path("adir"), 0) == 0);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+}
