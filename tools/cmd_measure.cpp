@@ -29,7 +29,8 @@ struct MeasureCommandOptions {
   std::string threshold = "otsu", polarity = "auto", fit = "ols";
   double thresholdValue = 128, adaptiveOffset = 0;
   int adaptiveBlockPx = 0, closeKernelPx = 0;
-  double fitFrom = 0.1, fitTo = 0.6;
+  // The library's window: photos, renders and the heap config's /measure/window_* share it.
+  double fitFrom = image::MeasureOptions{}.fitFrom, fitTo = image::MeasureOptions{}.fitTo;
   std::optional<int> baseY;
   std::string roi;
 };
@@ -87,7 +88,8 @@ PhotoResult measureOne(const PhotoInput& input, image::MeasureOptions options, c
   PhotoResult r{input.path.string(), std::nullopt, input.error};
   if (!input.error.empty()) return r;
   try {
-    const cv::Mat photo = image::readPhoto(input.path);
+    const image::Photo file = image::loadPhoto(input.path);
+    const cv::Mat& photo = file.image;
     if (!o.debugDir.empty()) {
       const auto dir = std::filesystem::path(o.debugDir) / stem;
       options.onStage = [dir](const std::string& name, const cv::Mat& img) {
@@ -99,6 +101,8 @@ PhotoResult measureOne(const PhotoInput& input, image::MeasureOptions options, c
     } catch (const std::exception& e) {
       throw std::runtime_error(r.file + ": " + e.what());
     }
+    // What the decoder read past comes first: it may explain any other warning.
+    r.measurement->warnings.insert(r.measurement->warnings.begin(), file.warnings.begin(), file.warnings.end());
     if (!o.overlayDir.empty())
       writeImageAtomically(std::filesystem::path(o.overlayDir) / (stem + ".overlay.png"),
                            image::drawMeasurementOverlay(photo, *r.measurement));
@@ -122,11 +126,12 @@ void runMeasure(const MeasureCommandOptions& o) {
       std::cerr << "repose: error: " << results.back().error << '\n';
     }
   }
-  if (!o.csvFile.empty()) writeFileAtomically(o.csvFile, measureReportCsv(results, o.pxPerMm));
   if (o.json)
     std::cout << measureReportJson(results, o.pxPerMm).dump(2) << '\n';
   else
     printMeasureTable(std::cout, results, o.pxPerMm);
+  // After the report: a CSV file that cannot be written does not cost the measurements.
+  if (!o.csvFile.empty()) writeFileAtomically(o.csvFile, measureReportCsv(results, o.pxPerMm));
   if (failed > 0)
     throw std::runtime_error(std::to_string(failed) + " of " + std::to_string(results.size()) +
                              " photos could not be measured");

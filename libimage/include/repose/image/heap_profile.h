@@ -56,9 +56,12 @@ struct MeasureOptions {
   /// Side [px] of the square closing kernel, ≥ 1; 0 = 0.5 % of the shorter image side (odd, ≥ 3).
   int closeKernelPx = 0;
   /// Lower edge of the fit window as a fraction of the heap height above the base, in [0, 1).
-  double fitFrom = 0.1;
+  /// The default 0.15–0.8 was chosen from 36 windows on 384 synthetic photos of sharp and rounded
+  /// heaps: of those within 10 % of the lowest RMS error, the one with the smallest worst error
+  /// (docs/IMAGE.md, "The fit window").
+  double fitFrom = 0.15;
   /// Upper edge of the fit window as a fraction of the heap height above the base, in (fitFrom, 1].
-  double fitTo = 0.6;
+  double fitTo = 0.8;
   /// Line fit per side.
   FitMethod fit = FitMethod::leastSquares;
   /// Image row of the base line (plate or floor top edge) [px]; unset = detect it.
@@ -73,8 +76,14 @@ struct MeasureOptions {
 struct SideFit {
   /// Repose angle of this side [deg]: atan|slope|·180/π (eq. 16).
   double angleDeg = 0;
+  /// Standard error of angleDeg [deg] from the fit's residuals: slopeSe / (1 + slope²) in radians
+  /// (the delta method on eq. 16). It measures how well the window's boundary points pin the line
+  /// (a rough outline of big seeds, few points), not a bias of the window on a curved flank.
+  double angleSeDeg = 0;
   /// dy/dx of the fitted line in image coordinates (left side < 0, right side > 0 for a heap).
   double slope = 0;
+  /// Standard error of the slope from the residuals (LineFit::slopeSe).
+  double slopeSe = 0;
   /// y of the fitted line at x = 0 [px].
   double intercept = 0;
   /// Coefficient of determination of y on x over the fit window.
@@ -93,6 +102,9 @@ struct HeapMeasurement {
   double rightDeg = 0;
   /// Mean of the two sides [deg] (the paper's ρ0).
   double meanDeg = 0;
+  /// Standard error of meanDeg [deg]: ½·√(SE_left² + SE_right²), the sides' outlines being
+  /// independent.
+  double meanSeDeg = 0;
   /// Line fits per side.
   SideFit left, right;
   /// Base line row [px]: the first row below the heap (plate top edge or floor).
