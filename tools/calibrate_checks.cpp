@@ -1,13 +1,13 @@
 #include "calibrate_checks.h"
 
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <regex>
 #include <set>
 #include <stdexcept>
 
 #include "calibration_stages.h"
+#include "config_reader.h"
 #include "executor.h"
 #include "heap_config.h"
 
@@ -22,19 +22,13 @@ namespace {
 // low enough that a typo (a million repeats) is caught rather than queued.
 constexpr int kMaxReplicates = 100, kMaxCentrePoints = 100, kMaxSteps = 100, kMaxRepeats = 1000, kMaxRounds = 20;
 constexpr int kMaxJobs = 4096, kMaxThreads = 1024;
-constexpr long long kMaxSeed = 2'147'483'647;
+constexpr int kMaxSeed = 2'147'483'647;
 // The box's corners are checked up to this many factors (2^10 heap configs, well under a second).
 constexpr std::size_t kMaxCornerFactors = 10;
 
-std::string shortNumber(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", x);
-  return text;
-}
-
 class Checker {
  public:
-  Checker(const CalibrateConfig& c, const fs::path& file) : c_(c), file_(file) {}
+  Checker(const CalibrateConfig& c, const fs::path& file) : c_(c), file_(file), read_(c.json, file.string()) {}
 
   [[noreturn]] void bad(const std::string& pointer, const std::string& what) const {
     throw std::runtime_error(file_.string() + ": " + pointer + ": " + what);
@@ -42,33 +36,10 @@ class Checker {
 
   const json& at(const std::string& pointer) const { return c_.json.at(json::json_pointer(pointer)); }
 
-  long long integer(const std::string& pointer, long long lo, long long hi) const {
-    const json& v = at(pointer);
-    if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
-      bad(pointer,
-          "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + v.dump());
-    return v.get<long long>();
-  }
-
+  // A number given inside an object the defaults do not fix (ranges, point): finite.
   double number(const std::string& pointer, const json& v) const {
     if (!v.is_number() || !std::isfinite(v.get<double>())) bad(pointer, "must be a finite number, got " + v.dump());
     return v.get<double>();
-  }
-
-  void openInterval(const std::string& pointer, double lo, double hi) const {
-    const double x = number(pointer, at(pointer));
-    if (!(x > lo && x < hi))
-      bad(pointer,
-          "must lie strictly between " + shortNumber(lo) + " and " + shortNumber(hi) + ", got " + at(pointer).dump());
-  }
-
-  void oneOf(const std::string& pointer, std::initializer_list<const char*> allowed) const {
-    std::string list;
-    for (const char* a : allowed) {
-      if (at(pointer) == a) return;
-      list += (list.empty() ? "\"" : ", \"") + std::string(a) + "\"";
-    }
-    bad(pointer, "must be one of " + list + ", got " + at(pointer).dump());
   }
 
   std::size_t factorIndex(const std::string& pointer, const json& name) const {
@@ -191,12 +162,11 @@ class Checker {
         bad(c_.targetPhotos.empty() ? "/target/values/" + std::to_string(i) : "/target/photos",
             "a repose angle lies between 0 and 90 degrees, got " + json(t.values[i]).dump());
     if (!std::isfinite(t.sd) || t.sd < 0) bad("/target/sd_deg", "must be a finite number >= 0");
-    if (!at("/target/n").is_number_integer() || at("/target/n").get<long long>() < 0)
-      bad("/target/n", "must be a whole number >= 0, got " + at("/target/n").dump());
+    read_.integer("/target/n", 0, 1'000'000);
   }
 
   void seeds() const {
-    integer("/base_seed", 0, kMaxSeed);
+    read_.integer("/base_seed", 0, kMaxSeed);
     const auto& def = heapConfigDefaults();
     const json::json_pointer seedKey(c_.seedKey);
     if (!def.contains(seedKey) || !def[seedKey].is_number_integer())
@@ -207,43 +177,43 @@ class Checker {
   void stages() {
     const bool screeningSkipped = at("/screening/skip").get<bool>();
     for (const char* stage : {"/screening", "/ascent", "/surface"})
-      integer(std::string(stage) + "/replicates", 1, kMaxReplicates);
-    integer("/screening/center_points", 0, kMaxCentrePoints);
-    integer("/surface/center_points", 0, kMaxCentrePoints);
-    openInterval("/screening/alpha", 0, 1);
+      read_.integer(std::string(stage) + "/replicates", 1, kMaxReplicates);
+    read_.integer("/screening/center_points", 0, kMaxCentrePoints);
+    read_.integer("/surface/center_points", 0, kMaxCentrePoints);
+    read_.within("/screening/alpha", 0, 1, true, true);
     if (screeningSkipped) {
       significant_ = factorList("/screening/significant");
     } else {
       if (!at("/screening/significant").is_null())
         bad("/screening/significant", "is given only with \"skip\": true (screening finds the significant factors)");
-      const auto runs = integer("/screening/runs", 1, 1'000);
+      const auto runs = read_.integer("/screening/runs", 1, 1'000);
       try {
         screeningDesign(factorsOf(), static_cast<std::size_t>(runs), 0);
       } catch (const std::exception& e) {
         bad("/screening/runs", e.what());
       }
     }
-    integer("/ascent/steps", 1, kMaxSteps);
+    read_.integer("/ascent/steps", 1, kMaxSteps);
     const json& ranges = at("/surface/ranges");
     if (!ranges.is_null())
       surfaceRanges(ranges, screeningSkipped);
     else if (at("/ascent/skip").get<bool>())
       bad("/ascent/skip", "give /surface/ranges when skipping the ascent (the surface's box comes from it)");
-    oneOf("/surface/design", {"grid", "bbd", "ccd"});
+    read_.oneOf("/surface/design", {"grid", "bbd", "ccd"});
     if (!at("/surface/skip").get<bool>()) surfaceDesignFits();
     verification();
   }
 
   void executor() const {
-    oneOf("/executor/kind", {"local", "slurm"});
-    integer("/executor/jobs", 1, kMaxJobs);
-    integer("/executor/threads_per_run", 1, kMaxThreads);
+    read_.oneOf("/executor/kind", {"local", "slurm"});
+    read_.integer("/executor/jobs", 1, kMaxJobs);
+    read_.integer("/executor/threads_per_run", 1, kMaxThreads);
     try {
       requireSlurmPartition(at("/executor/slurm_partition").get<std::string>(), "is");
     } catch (const std::exception& e) {
       bad("/executor/slurm_partition", e.what());
     }
-    oneOf("/on_failure", {"stop", "continue"});
+    read_.oneOf("/on_failure", {"stop", "continue"});
   }
 
  private:
@@ -299,12 +269,11 @@ class Checker {
   }
 
   void verification() const {
-    integer("/verification/repeats", 2, kMaxRepeats);
-    integer("/verification/rounds", 1, kMaxRounds);
-    integer("/verification/first_seed", 0, kMaxSeed);
-    openInterval("/verification/alpha", 0, 1);
-    const double tolerance = number("/verification/tolerance_pct", at("/verification/tolerance_pct"));
-    if (!(tolerance > 0 && tolerance <= 100)) bad("/verification/tolerance_pct", "must be in (0, 100]");
+    read_.integer("/verification/repeats", 2, kMaxRepeats);
+    read_.integer("/verification/rounds", 1, kMaxRounds);
+    read_.integer("/verification/first_seed", 0, kMaxSeed);
+    read_.within("/verification/alpha", 0, 1, true, true);
+    read_.within("/verification/tolerance_pct", 0, 100, true, false);
     const json& point = at("/verification/point");
     if (point.is_null()) {
       if (at("/surface/skip").get<bool>())
@@ -321,6 +290,7 @@ class Checker {
 
   const CalibrateConfig& c_;
   const fs::path& file_;
+  const ConfigReader read_;               // the stage and executor values, with the heap config's messages
   std::vector<std::size_t> significant_;  // given when screening is skipped
 };
 

@@ -201,7 +201,7 @@ TEST_CASE("calibrate: bad replicates, or verification seeds among the design see
   c["surface"]["replicates"] = 0;
   auto r = calibrate(dir, c, dir / "w");
   CHECK(r.exitCode == 1);
-  CHECK(r.err.find("/surface/replicates: must be a whole number from 1 to 100, got 0") != std::string::npos);
+  CHECK(r.err.find("/surface/replicates = 0: must be from 1 to 100") != std::string::npos);
   c = tinyCalibration();
   c["ascent"]["replicates"] = 3;
   c["verification"]["first_seed"] = 2;
