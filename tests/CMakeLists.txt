@@ -21,7 +21,8 @@ repose_add_suite(dem repose::dem)
 target_include_directories(test_dem PRIVATE ${PROJECT_SOURCE_DIR}/libdem/src)  # unit tests of libdem's internals
 repose_add_suite(doe repose::doe nlohmann_json::nlohmann_json)
 repose_add_suite(image repose::image)
-repose_add_suite(cli repose_tools)
+repose_add_suite(cli repose_tools_cli repose_tools_calibrate repose_tools_heap repose_tools_material
+                 repose_tools_photos repose_tools_io repose_tools_system)
 target_compile_definitions(test_cli PRIVATE REPOSE_EXE="$<TARGET_FILE:repose>")
 add_dependencies(test_cli repose)
 

@@ -7,7 +7,7 @@
 #include <doctest/doctest.h>
 
 #include "heap_config.h"
-#include "heap_test.h"
+#include "heap_run.h"
 #include "particle_factory.h"
 
 namespace {

@@ -7,11 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-namespace repose::cli {
+#include "content_hash.h"  // a run's folder is named by its point's contentHash
 
-/// Stable 64-bit FNV-1a hash of a JSON value's canonical text (keys sorted), as 16 hex digits:
-/// the same simulation settings always map to the same run folder.
-std::string contentHash(const nlohmann::json& value);
+namespace repose::cli {
 
 /// The runs of a calibration, one folder each: WORKDIR/runs/<content-hash>/ holding point.json
 /// (the simulation config), result.json (written atomically; "complete": true once the run has
@@ -38,9 +36,6 @@ class RunStore {
  private:
   std::filesystem::path workdir_;
 };
-
-/// True for what contentHash returns: 16 lower-case hex digits.
-bool isContentHash(const std::string& text);
 
 /// Reads a manifest: its workdir and the run hashes in order. Errors name the file; a run id
 /// that is not a content hash, or a stage that is not a plain name, is refused.

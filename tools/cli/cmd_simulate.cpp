@@ -11,7 +11,7 @@
 #include "commands.h"
 #include "errors.h"
 #include "heap_config.h"
-#include "heap_test.h"
+#include "heap_run.h"
 #include "interrupt.h"
 #include "json_config.h"
 

@@ -12,7 +12,7 @@
 #include "commands.h"
 #include "errors.h"
 #include "heap_config.h"
-#include "heap_test.h"
+#include "heap_run.h"
 #include "interrupt.h"
 #include "run_store.h"
 

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-// The parts of the calibration report (tools/calibration_report.cpp), written out as Markdown and
+// The parts of the calibration report (tools/calibrate/calibration_report.cpp), written out as Markdown and
 // as self-contained HTML.
 namespace repose::cli {
 

@@ -1,4 +1,4 @@
-#include "heap_test.h"
+#include "heap_run.h"
 
 #include <gsl/gsl_rng.h>
 
@@ -12,6 +12,7 @@
 
 #include "atomic_file.h"
 #include "clump_template_io.h"
+#include "content_hash.h"
 #include "heap_angle.h"
 #include "heap_time_step.h"
 #include "image_output.h"
@@ -24,7 +25,6 @@
 #include "repose/dem/world.h"
 #include "repose/image/heap_overlay.h"
 #include "repose/image/render_views.h"
-#include "run_store.h"
 #include "view_files.h"
 #include "view_json.h"
 

@@ -1,7 +1,5 @@
 #include "run_store.h"
 
-#include <cstdint>
-#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
@@ -11,17 +9,6 @@
 namespace repose::cli {
 
 namespace fs = std::filesystem;
-
-std::string contentHash(const nlohmann::json& value) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : value.dump()) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
-  return text;
-}
 
 RunStore::RunStore(fs::path workdir) : workdir_(fs::absolute(std::move(workdir)).lexically_normal()) {}
 
@@ -64,10 +51,6 @@ fs::path RunStore::writeManifest(const std::string& stage, const std::vector<std
   writeFileAtomically(
       file, nlohmann::json{{"workdir", workdir_.string()}, {"stage", stage}, {"runs", hashes}}.dump(2) + "\n");
   return file;
-}
-
-bool isContentHash(const std::string& text) {
-  return text.size() == 16 && text.find_first_not_of("0123456789abcdef") == std::string::npos;
 }
 
 // The run ids and the stage name become file names under the workdir: only what writeManifest

@@ -67,7 +67,7 @@ json heapRunJson(unsigned seed, const std::string& hash, const json& result, con
                  {"left_deg", v["left_deg"]},
                  {"right_deg", v["right_deg"]},
                  {"mean_deg", v["mean_deg"]}};
-    // The heap test names every view's image by its azimuth (tools/heap_test.cpp).
+    // The heap test names every view's image by its azimuth (tools/heap/heap_run.cpp).
     const auto file = viewImagePath(run / "heap.png", v["azimuth_deg"].get<double>(), true);
     if (std::filesystem::exists(workdir / file)) view["file"] = file.string();
     j["views"].push_back(view);
