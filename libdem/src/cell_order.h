@@ -8,7 +8,7 @@
 // writes stay in a window of about two planes that moves with it: the smallest such window when
 // the longest axis is the slowest. The Morton order that this replaced keeps most neighbours
 // closer but puts some far away at every level of its curve, and at 32k spheres on one thread
-// those came from beyond L2: docs/PERFORMANCE.md, twelfth session.
+// those came from beyond L2: docs/PERFORMANCE.md, "Linear cost".
 #pragma once
 
 #include <algorithm>

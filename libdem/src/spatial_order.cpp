@@ -39,7 +39,7 @@ bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell, const st
   // New order: by the key of the body's cell, ties by the current slot (stable). The key's grid
   // halves the list's cells, so that within a list cell, too, the order follows space and not the
   // order the bodies came in: a shuffled lattice then runs as fast as one added in order
-  // (docs/PERFORMANCE.md, twelfth session). A clump's centre of mass may lie just outside its
+  // (docs/PERFORMANCE.md, "Linear cost"). A clump's centre of mass may lie just outside its
   // spheres' grid: it takes the nearest cell.
   constexpr long split = 2;
   std::array<long, 3> keyDims = dims;

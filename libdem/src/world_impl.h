@@ -101,7 +101,7 @@ struct PairList {
   /// did to it, unless it takes its column terms from the slots (viaSlots); zero between steps.
   /// A row adds its share at once instead of leaving it in a slot for the body to read back: on
   /// one thread the slots of single spheres are never touched, which saves their 48 bytes a pair,
-  /// written and read again, and the slot's index (docs/PERFORMANCE.md, eleventh session).
+  /// written and read again, and the slot's index (docs/PERFORMANCE.md, "The 1-thread sphere step").
   std::vector<ColumnResult> columnSum;
   /// Per body: its column terms go through the slots. A clump's always do: its terms come in pair
   /// order, interleaved over its spheres, and are summed in column order. A single sphere's do

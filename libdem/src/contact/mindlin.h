@@ -22,7 +22,7 @@ inline void projectToTangentPlane(Eigen::Vector3d& spring, const Eigen::Vector3d
   // at most the square of the angle the frame turned by since the last step, which is small. For
   // x < 1e-6 the series 1 + x/2 + 3x²/8 leaves out less than 4e-19, far below rounding, and saves
   // the square root on the contact's critical path: 3–4 % of the 1-thread sphere lift
-  // (docs/PERFORMANCE.md, eleventh session; tests/dem/tangent_plane_test.cpp).
+  // (docs/PERFORMANCE.md, "The 1-thread sphere step"; tests/dem/tangent_plane_test.cpp).
   const double x = along * along / before;
   if (x < 1e-6) {
     spring *= 1 + x * (0.5 + 0.375 * x);
