@@ -8,8 +8,8 @@
 
 #include "repose/doe/design.h"
 #include "repose/doe/stats_describe.h"
-#include "repose/doe/stats_t_test.h"
-#include "repose/doe/stats_variance_test.h"
+#include "repose/doe/stats_student_t.h"
+#include "repose/doe/stats_variance_ratio.h"
 #include "repose/doe/terms.h"
 
 namespace repose::cli {

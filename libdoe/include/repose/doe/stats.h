@@ -7,5 +7,5 @@
 #include "repose/doe/stats_kolmogorov_smirnov.h"
 #include "repose/doe/stats_normality.h"
 #include "repose/doe/stats_oneway_anova.h"
-#include "repose/doe/stats_t_test.h"
-#include "repose/doe/stats_variance_test.h"
+#include "repose/doe/stats_student_t.h"
+#include "repose/doe/stats_variance_ratio.h"

@@ -1,4 +1,4 @@
-#include "repose/doe/stats_t_test.h"
+#include "repose/doe/stats_student_t.h"
 
 #include <cmath>
 #include <limits>

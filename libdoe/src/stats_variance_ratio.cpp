@@ -1,4 +1,4 @@
-#include "repose/doe/stats_variance_test.h"
+#include "repose/doe/stats_variance_ratio.h"
 
 #include <algorithm>
 #include <cmath>
