@@ -21,6 +21,12 @@ repose_add_suite(dem repose::dem)
 target_include_directories(test_dem PRIVATE ${PROJECT_SOURCE_DIR}/libdem/src)  # unit tests of libdem's internals
 repose_add_suite(doe repose::doe nlohmann_json::nlohmann_json)
 repose_add_suite(image repose::image)
+# The tools' folders, in process (tools/CMakeLists.txt): each suite links the folder it tests.
+repose_add_suite(io repose_tools_io)
+repose_add_suite(heap repose_tools_heap)
+repose_add_suite(material repose_tools_material)
+repose_add_suite(calibrate repose_tools_calibrate)
+# The `repose` command line, run as a user runs it (subprocesses), and what its tests share.
 repose_add_suite(cli repose_tools_cli repose_tools_calibrate repose_tools_heap repose_tools_material
                  repose_tools_photos repose_tools_io repose_tools_system)
 target_compile_definitions(test_cli PRIVATE REPOSE_EXE="$<TARGET_FILE:repose>")

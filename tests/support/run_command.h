@@ -1,5 +1,6 @@
 #pragma once
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -7,7 +8,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
+
+#include "read_whole.h"
 
 // Runs the repose executable as a user would, capturing exit code, stdout and stderr.
 struct CommandResult {
@@ -15,13 +17,6 @@ struct CommandResult {
   std::string out;
   std::string err;
 };
-
-inline std::string readWhole(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// `args` is appended to the executable path as shell words (quote them yourself).
 inline CommandResult runRepose(const std::string& args) {

@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <filesystem>
 #include <stdexcept>
 
@@ -5,7 +7,7 @@
 
 #include "atomic_file.h"
 #include "csv_table.h"
-#include "run_command.h"
+#include "read_whole.h"
 
 using repose::cli::CsvTable;
 
