@@ -32,9 +32,9 @@ std::filesystem::path scratchFile(const std::string& name, const std::string& te
 
 TEST_CASE("heap config: an empty config gives the paper's SH361 defaults") {
   const auto c = parse(json::object());
-  CHECK(c.seed.densityKgM3 == 461.5);
-  CHECK(c.seed.shearModulusPa == 8.4e6);
-  CHECK(c.steel.shearModulusPa == 8.2e10);
+  CHECK(c.seed.density == 461.5);
+  CHECK(c.seed.shearModulus == 8.4e6);
+  CHECK(c.steel.shearModulus == 8.2e10);
   CHECK(c.seedSeed.restitution == 0.41);
   CHECK(c.seedSteel.restitution == 0.49);
   CHECK(c.cylinderDiameterMm == 70);
@@ -157,8 +157,8 @@ TEST_CASE("heap config: moduli and densities outside their plausible ranges are 
   // The bounds themselves are plausible.
   const auto edge = parse(json{{"seed_material", {{"shear_modulus_pa", 1e3}, {"density_kg_m3", 30000}}},
                                {"steel_material", {{"shear_modulus_pa", 1e12}, {"density_kg_m3", 1}}}});
-  CHECK(edge.seed.shearModulusPa == 1e3);
-  CHECK(edge.steel.densityKgM3 == 1);
+  CHECK(edge.seed.shearModulus == 1e3);
+  CHECK(edge.steel.density == 1);
 }
 
 TEST_CASE("heap config: an explicit time step outside [1e-12 s, the shorter stage time limit] is refused") {

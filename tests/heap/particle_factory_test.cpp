@@ -30,7 +30,7 @@ TEST_CASE("seed factory: seeds drawn together are those drawn one at a time, typ
   constexpr std::size_t count = 40;
 
   dem::World oneByOne;
-  const auto m1 = oneByOne.addMaterial({config.seed.shearModulusPa, config.seed.poissonRatio, config.seed.densityKgM3});
+  const auto m1 = oneByOne.addMaterial(config.seed);
   Rng rng1 = seededRng(7);
   std::vector<repose::cli::SeedDraw> expected;
   for (std::size_t i = 0; i < count; ++i) expected.push_back(factory.draw(oneByOne, m1, rng1.get()));
@@ -38,7 +38,7 @@ TEST_CASE("seed factory: seeds drawn together are those drawn one at a time, typ
   dem::WorldDef def;
   def.threads = 2;
   dem::World together(def);
-  const auto m2 = together.addMaterial({config.seed.shearModulusPa, config.seed.poissonRatio, config.seed.densityKgM3});
+  const auto m2 = together.addMaterial(config.seed);
   Rng rng2 = seededRng(7);
   const std::vector<repose::cli::SeedDraw> seeds = factory.drawMany(together, m2, rng2.get(), count);
 

@@ -35,13 +35,16 @@ constexpr const char* kDefaults = R"json({
              "px_per_mm": 8}
 })json";
 
-MaterialConfig material(const ConfigReader& r, const std::string& p) {
-  return {r.within(p + "/density_kg_m3", kMinDensityKgM3, kMaxDensityKgM3, false, false, "kg/m³"),
-          r.within(p + "/shear_modulus_pa", kMinShearModulusPa, kMaxShearModulusPa, false, false, "Pa"),
-          r.within(p + "/poisson_ratio", -1, 0.5, true, true)};
+// Read in the config's order (density first), so that the first bad value is the one named.
+dem::MaterialDef material(const ConfigReader& r, const std::string& p) {
+  dem::MaterialDef m;
+  m.density = r.within(p + "/density_kg_m3", kMinDensityKgM3, kMaxDensityKgM3, false, false, "kg/m³");
+  m.shearModulus = r.within(p + "/shear_modulus_pa", kMinShearModulusPa, kMaxShearModulusPa, false, false, "Pa");
+  m.poisson = r.within(p + "/poisson_ratio", -1, 0.5, true, true);
+  return m;
 }
 
-PairConfig pair(const ConfigReader& r, const std::string& p) {
+dem::PairDef pair(const ConfigReader& r, const std::string& p) {
   return {r.within(p + "/restitution", 0, 1, true, false), r.nonNegative(p + "/static_friction"),
           r.nonNegative(p + "/rolling_friction")};
 }

@@ -7,14 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-namespace repose::cli {
+#include "repose/dem/types.h"
 
-/// Elastic properties of one material (Table 6 / 13 of the paper).
-struct MaterialConfig {
-  double densityKgM3 = 0;     ///< density [kg/m³], in [kMinDensityKgM3, kMaxDensityKgM3]
-  double shearModulusPa = 0;  ///< shear modulus G [Pa], in [kMinShearModulusPa, kMaxShearModulusPa]
-  double poissonRatio = 0;    ///< Poisson ratio ν, in (−1, 0.5)
-};
+namespace repose::cli {
 
 // The plausible range of a material (docs/CONFIG.md says why): a value outside it is a unit slip
 // or a typo, and would end in a time step the stages cannot use.
@@ -30,13 +25,6 @@ inline constexpr double kMinTimeStepS = 1e-12;
 /// The densest packing any seed population is taken to reach in the cylinder: Kepler's bound for
 /// spheres (0.7405); random packings of ellipsoids reach 0.735 (Donev et al. 2004).
 inline constexpr double kMaxPackingFraction = 0.74;
-
-/// Contact properties of one material pair.
-struct PairConfig {
-  double restitution = 0;      ///< coefficient of restitution e, in (0, 1]
-  double staticFriction = 0;   ///< μs, ≥ 0
-  double rollingFriction = 0;  ///< μr, ≥ 0
-};
 
 /// The end of one simulation stage: at rest (mean kinetic energy per particle below a
 /// threshold, after a minimum time) or at the time limit, whichever comes first.
@@ -54,9 +42,9 @@ struct HeapConfig {
   // Seed shape: a template file from `repose shape`, or a parametric seed of these sizes.
   std::optional<std::filesystem::path> seedTemplateFile;  ///< resolved against the config's folder
   double seedLengthMm = 0, seedWidthMm = 0, seedThicknessMm = 0;
-  int seedSpheres = 0;  ///< spheres per seed for the parametric shape, 5…300
-  MaterialConfig seed, steel;
-  PairConfig seedSeed, seedSteel;
+  int seedSpheres = 0;                        ///< spheres per seed for the parametric shape, 5…300
+  dem::MaterialDef seed, steel;               ///< Table 6; density and G within the plausible ranges above
+  dem::PairDef seedSeed, seedSteel;           ///< Table 13
   double volumeMeanMm3 = 0, volumeSdMm3 = 0;  ///< normal seed-volume distribution
   double volumeTruncateSd = 0;                ///< draws beyond mean ± this many SD are redrawn
   double cylinderDiameterMm = 0, cylinderHeightMm = 0, liftSpeedMmS = 0;

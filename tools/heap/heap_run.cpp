@@ -177,19 +177,17 @@ std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, const SeedFa
   } else if (toHeight) {
     // Seeds are drawn while the run steps, so the step is fixed first: from the smallest sphere
     // the truncated volume distribution allows (a count fill uses the smallest one drawn).
-    def.timeStep = c_.timeStepFraction * dem::rayleighTimeStep(factory.smallestRadius(), c_.seed.densityKgM3,
-                                                               c_.seed.shearModulusPa, c_.seed.poissonRatio);
+    def.timeStep = c_.timeStepFraction * dem::rayleighTimeStep(factory.smallestRadius(), c_.seed.density,
+                                                               c_.seed.shearModulus, c_.seed.poisson);
   }
   def.contact.rolling = c_.rollingModel;
   def.threads = ctl_.threads >= 0 ? ctl_.threads : c_.threads;
   auto scene = std::make_unique<Scene>(Scene{dem::World(def)});
   auto& w = scene->world;
-  const auto seedMat = w.addMaterial({c_.seed.shearModulusPa, c_.seed.poissonRatio, c_.seed.densityKgM3});
-  const auto steelMat = w.addMaterial({c_.steel.shearModulusPa, c_.steel.poissonRatio, c_.steel.densityKgM3});
-  w.setPairProperties(seedMat, seedMat,
-                      {c_.seedSeed.restitution, c_.seedSeed.staticFriction, c_.seedSeed.rollingFriction});
-  w.setPairProperties(seedMat, steelMat,
-                      {c_.seedSteel.restitution, c_.seedSteel.staticFriction, c_.seedSteel.rollingFriction});
+  const auto seedMat = w.addMaterial(c_.seed);
+  const auto steelMat = w.addMaterial(c_.steel);
+  w.setPairProperties(seedMat, seedMat, c_.seedSeed);
+  w.setPairProperties(seedMat, steelMat, c_.seedSteel);
 
   Rng rng(gsl_rng_alloc(gsl_rng_mt19937), &gsl_rng_free);
   gsl_rng_set(rng.get(), c_.randomSeed);
@@ -278,7 +276,7 @@ std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, const SeedFa
                           " mm; raise /fill/count");
   }
   double volume = 0;
-  for (std::size_t b = 0; b < w.bodyCount(); ++b) volume += w.bodyMass(b) / c_.seed.densityKgM3;
+  for (std::size_t b = 0; b < w.bodyCount(); ++b) volume += w.bodyMass(b) / c_.seed.density;
   fill = {{"method", c_.fillMethod},
           {"seeds", w.bodyCount()},
           {"spheres", w.sphereCount()},

@@ -29,8 +29,7 @@ double liftTimeLimit(const HeapConfig& c, double wallHeightM) {
 TimeStepRange timeStepRange(const HeapConfig& c, double smallestRadiusM, double largestSmallestRadiusM) {
   if (c.timeStepS) return {*c.timeStepS, *c.timeStepS};
   auto step = [&](double radius) {
-    return c.timeStepFraction *
-           dem::rayleighTimeStep(radius, c.seed.densityKgM3, c.seed.shearModulusPa, c.seed.poissonRatio);
+    return c.timeStepFraction * dem::rayleighTimeStep(radius, c.seed.density, c.seed.shearModulus, c.seed.poisson);
   };
   return {step(smallestRadiusM), step(largestSmallestRadiusM)};
 }
