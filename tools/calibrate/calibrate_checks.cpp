@@ -34,8 +34,6 @@ class Checker {
     throw std::runtime_error(file_.string() + ": " + pointer + ": " + what);
   }
 
-  const json& at(const std::string& pointer) const { return c_.json.at(json::json_pointer(pointer)); }
-
   // A number given inside an object the defaults do not fix (ranges, point): finite.
   double number(const std::string& pointer, const json& v) const {
     if (!v.is_number() || !std::isfinite(v.get<double>())) bad(pointer, "must be a finite number, got " + v.dump());
@@ -51,7 +49,7 @@ class Checker {
 
   // A set of factor names (screening/significant): an array of distinct known names.
   std::vector<std::size_t> factorList(const std::string& pointer) const {
-    const json& list = at(pointer);
+    const json& list = read_.at(pointer);
     if (!list.is_array() || list.empty()) bad(pointer, "must be a non-empty array of factor names");
     std::vector<std::size_t> indices;
     for (std::size_t i = 0; i < list.size(); ++i) {
@@ -175,7 +173,7 @@ class Checker {
   }
 
   void stages() {
-    const bool screeningSkipped = at("/screening/skip").get<bool>();
+    const bool screeningSkipped = read_.boolean("/screening/skip");
     for (const char* stage : {"/screening", "/ascent", "/surface"})
       read_.integer(std::string(stage) + "/replicates", 1, kMaxReplicates);
     read_.integer("/screening/center_points", 0, kMaxCentrePoints);
@@ -184,7 +182,7 @@ class Checker {
     if (screeningSkipped) {
       significant_ = factorList("/screening/significant");
     } else {
-      if (!at("/screening/significant").is_null())
+      if (!read_.at("/screening/significant").is_null())
         bad("/screening/significant", "is given only with \"skip\": true (screening finds the significant factors)");
       const auto runs = read_.integer("/screening/runs", 1, 1'000);
       try {
@@ -194,13 +192,13 @@ class Checker {
       }
     }
     read_.integer("/ascent/steps", 1, kMaxSteps);
-    const json& ranges = at("/surface/ranges");
+    const json& ranges = read_.at("/surface/ranges");
     if (!ranges.is_null())
       surfaceRanges(ranges, screeningSkipped);
-    else if (at("/ascent/skip").get<bool>())
+    else if (read_.boolean("/ascent/skip"))
       bad("/ascent/skip", "give /surface/ranges when skipping the ascent (the surface's box comes from it)");
     read_.oneOf("/surface/design", {"grid", "bbd", "ccd"});
-    if (!at("/surface/skip").get<bool>()) surfaceDesignFits();
+    if (!read_.boolean("/surface/skip")) surfaceDesignFits();
     verification();
   }
 
@@ -209,7 +207,7 @@ class Checker {
     read_.integer("/executor/jobs", 1, kMaxJobs);
     read_.integer("/executor/threads_per_run", 1, kMaxThreads);
     try {
-      requireSlurmPartition(at("/executor/slurm_partition").get<std::string>(), "is");
+      requireSlurmPartition(read_.text("/executor/slurm_partition"), "is");
     } catch (const std::exception& e) {
       bad("/executor/slurm_partition", e.what());
     }
@@ -253,7 +251,7 @@ class Checker {
   // The number of surface factors is screening's answer; where it is known, the design must
   // exist for it, and where not, for at least one count the screening could give.
   void surfaceDesignFits() const {
-    const std::string kind = at("/surface/design");
+    const std::string kind = read_.at("/surface/design");
     std::string why;
     const std::size_t lo = significant_.empty() ? 1 : significant_.size();
     const std::size_t hi = significant_.empty() ? c_.factors.size() : significant_.size();
@@ -274,9 +272,9 @@ class Checker {
     read_.integer("/verification/first_seed", 0, kMaxSeed);
     read_.within("/verification/alpha", 0, 1, true, true);
     read_.within("/verification/tolerance_pct", 0, 100, true, false);
-    const json& point = at("/verification/point");
+    const json& point = read_.at("/verification/point");
     if (point.is_null()) {
-      if (at("/surface/skip").get<bool>())
+      if (read_.boolean("/surface/skip"))
         bad("/verification/point", "give the parameters to verify when skipping the surface");
       return;
     }
@@ -284,7 +282,7 @@ class Checker {
     auto values = centres();
     for (auto it = point.begin(); it != point.end(); ++it)
       values[factorIndex("/verification/point", it.key())] = number("/verification/point/" + it.key(), it.value());
-    simulate(values, at("/verification/first_seed").get<unsigned>(), "/verification/point",
+    simulate(values, read_.at("/verification/first_seed").get<unsigned>(), "/verification/point",
              "the point " + describe(values));
   }
 

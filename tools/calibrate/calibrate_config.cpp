@@ -179,9 +179,7 @@ CalibrateConfig loadCalibrateConfig(const fs::path& file) {
   }
   c.verification = j["verification"];
   c.executor = j["executor"];
-  const std::string onFailure = j["on_failure"];
-  if (onFailure != "stop" && onFailure != "continue") bad(file, "/on_failure", "must be \"stop\" or \"continue\"");
-  c.stopOnFailure = onFailure == "stop";
+  c.stopOnFailure = j["on_failure"] == "stop";  // "stop" or "continue" (calibrate_checks.cpp)
   checkResponse(c, file);
   return c;
 }

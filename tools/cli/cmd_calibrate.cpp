@@ -16,7 +16,6 @@
 #include "calibration_stages.h"
 #include "commands.h"
 #include "doe_json.h"
-#include "errors.h"
 #include "executor.h"
 #include "interrupt.h"
 #include "run_store.h"
@@ -52,8 +51,6 @@ class Calibration {
     exec_.jobs = o.jobs > 0 ? o.jobs : e["jobs"].get<int>();
     exec_.threadsPerRun = o.threadsPerRun > 0 ? o.threadsPerRun : e["threads_per_run"].get<int>();
     exec_.slurmPartition = e["slurm_partition"];
-    if (exec_.kind != "local" && exec_.kind != "slurm")
-      throw UsageError("unknown executor '" + exec_.kind + "' (valid: local, slurm)");
   }
 
   json run() {
@@ -205,9 +202,8 @@ class Calibration {
   std::vector<std::size_t> screening() {
     const json& s = c_.screening;
     std::vector<std::size_t> significant;
+    // The stages' settings agree with each other: checked at load (calibrate_checks.cpp).
     if (s["skip"].get<bool>()) {
-      if (!s["significant"].is_array())
-        throw std::runtime_error("/screening/significant: give the factors when skipping screening");
       for (const auto& n : s["significant"]) significant.push_back(factorIndex(n, "/screening/significant"));
       report_["screening"] = {{"skipped", true}, {"significant", s["significant"]}};
       return significant;
@@ -234,16 +230,12 @@ class Calibration {
       std::vector<doe::Factor> box;
       for (const auto i : significant) {
         const auto& name = c_.factors[i].factor.name;
-        if (!surf["ranges"].contains(name)) throw std::runtime_error("/surface/ranges: no range for factor " + name);
         const auto r = surf["ranges"][name].get<std::vector<double>>();
-        if (r.size() != 2 || !(r[0] < r[1])) throw std::runtime_error("/surface/ranges/" + name + ": give [low, high]");
         box.push_back({name, r[0], r[1]});
       }
       report_["ascent"] = {{"skipped", true}};
       return box;
     }
-    if (c_.ascent["skip"].get<bool>())
-      throw std::runtime_error("/ascent/skip: give /surface/ranges when skipping the ascent");
     const auto path = ascentPath(factors(), significant, c_.ascent["steps"].get<std::size_t>());
     const auto runs = runDesign("ascent", path, path);
     std::vector<double> means;
@@ -264,8 +256,6 @@ class Calibration {
     std::vector<double> chosen = centres();
     if (s["skip"].get<bool>()) {
       const json& p = c_.verification["point"];
-      if (!p.is_object())
-        throw std::runtime_error("/verification/point: give the parameters when skipping the surface");
       for (auto it = p.begin(); it != p.end(); ++it) chosen[factorIndex(it.key(), "/verification/point")] = it.value();
       report_["surface"] = {{"skipped", true}};
       return chosen;
