@@ -9,8 +9,8 @@
 #   heap/       the heap test: config, particle factory, run, angle       io
 #   material/   repose material: physical tests, their statistics         io
 #   photos/     heap photos as inputs and as a calibration's target       io
-#   calibrate/  calibration config, checks, stages, run store,            heap photos io system
-#               executors, report, gallery, gnuplot
+#   calibrate/  the workflow, calibration config and settings, checks,   heap photos io system
+#               stages, run store, executors, report, gallery, gnuplot
 #   cli/        the commands (cmd_*.cpp), CLI11, usage errors, printing   all of them
 #
 # No folder may use one that is not on its row. Every folder's library also compiles a generated

@@ -1,5 +1,6 @@
 #include "calibrate_checks.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <regex>
@@ -28,7 +29,7 @@ constexpr std::size_t kMaxCornerFactors = 10;
 
 class Checker {
  public:
-  Checker(const CalibrateConfig& c, const fs::path& file) : c_(c), file_(file), read_(c.json, file.string()) {}
+  Checker(CalibrateConfig& c, const fs::path& file) : c_(c), file_(file), read_(c.json, file.string()) {}
 
   [[noreturn]] void bad(const std::string& pointer, const std::string& what) const {
     throw std::runtime_error(file_.string() + ": " + pointer + ": " + what);
@@ -173,45 +174,67 @@ class Checker {
   }
 
   void stages() {
-    const bool screeningSkipped = read_.boolean("/screening/skip");
-    for (const char* stage : {"/screening", "/ascent", "/surface"})
-      read_.integer(std::string(stage) + "/replicates", 1, kMaxReplicates);
-    read_.integer("/screening/center_points", 0, kMaxCentrePoints);
-    read_.integer("/surface/center_points", 0, kMaxCentrePoints);
-    read_.within("/screening/alpha", 0, 1, true, true);
-    if (screeningSkipped) {
-      significant_ = factorList("/screening/significant");
+    auto& screening = c_.screening;
+    screening.skip = read_.boolean("/screening/skip");
+    screening.replicates = replicates("/screening/replicates");
+    c_.ascent.replicates = replicates("/ascent/replicates");
+    c_.surface.replicates = replicates("/surface/replicates");
+    screening.centrePoints = count("/screening/center_points", 0, kMaxCentrePoints);
+    c_.surface.centrePoints = count("/surface/center_points", 0, kMaxCentrePoints);
+    screening.alpha = read_.within("/screening/alpha", 0, 1, true, true);
+    if (screening.skip) {
+      screening.significant = factorList("/screening/significant");
     } else {
       if (!read_.at("/screening/significant").is_null())
         bad("/screening/significant", "is given only with \"skip\": true (screening finds the significant factors)");
-      const auto runs = read_.integer("/screening/runs", 1, 1'000);
+      screening.runs = count("/screening/runs", 1, 1'000);
       try {
-        screeningDesign(factorsOf(), static_cast<std::size_t>(runs), 0);
+        screeningDesign(factorsOf(), screening.runs, 0);
       } catch (const std::exception& e) {
         bad("/screening/runs", e.what());
       }
     }
-    read_.integer("/ascent/steps", 1, kMaxSteps);
+    c_.ascent.steps = count("/ascent/steps", 1, kMaxSteps);
+    c_.ascent.skip = read_.boolean("/ascent/skip");
     const json& ranges = read_.at("/surface/ranges");
     if (!ranges.is_null())
-      surfaceRanges(ranges, screeningSkipped);
-    else if (read_.boolean("/ascent/skip"))
+      surfaceRanges(ranges);
+    else if (c_.ascent.skip)
       bad("/ascent/skip", "give /surface/ranges when skipping the ascent (the surface's box comes from it)");
-    read_.oneOf("/surface/design", {"grid", "bbd", "ccd"});
-    if (!read_.boolean("/surface/skip")) surfaceDesignFits();
+    c_.surface.design = read_.oneOf("/surface/design", {"grid", "bbd", "ccd"});
+    c_.surface.skip = read_.boolean("/surface/skip");
+    if (!c_.surface.skip) surfaceDesignFits();
     verification();
+    seedsApart();
+  }
+
+  // closest_to names factors, so its keys cannot be in the defaults.
+  void solve() const {
+    const json& closest = read_.at("/solve/closest_to");
+    if (closest.is_null()) return;
+    if (!closest.is_object()) bad("/solve/closest_to", "must be an object {factor: value}");
+    for (auto it = closest.begin(); it != closest.end(); ++it) {
+      const std::string p = "/solve/closest_to/" + it.key();
+      const bool known = std::any_of(c_.factors.begin(), c_.factors.end(),
+                                     [&](const CalibrationFactor& f) { return f.factor.name == it.key(); });
+      if (!known) bad(p, "names no factor");
+      if (!it.value().is_number()) bad(p, "must be a number");
+      c_.solve.closestTo[it.key()] = number(p, it.value());
+    }
   }
 
   void executor() const {
-    read_.oneOf("/executor/kind", {"local", "slurm"});
-    read_.integer("/executor/jobs", 1, kMaxJobs);
-    read_.integer("/executor/threads_per_run", 1, kMaxThreads);
+    auto& e = c_.executor;
+    e.kind = read_.oneOf("/executor/kind", {"local", "slurm"});
+    e.jobs = read_.integer("/executor/jobs", 1, kMaxJobs);
+    e.threadsPerRun = read_.integer("/executor/threads_per_run", 1, kMaxThreads);
+    e.slurmPartition = read_.text("/executor/slurm_partition");
     try {
-      requireSlurmPartition(read_.text("/executor/slurm_partition"), "is");
-    } catch (const std::exception& e) {
-      bad("/executor/slurm_partition", e.what());
+      requireSlurmPartition(e.slurmPartition, "is");
+    } catch (const std::exception& ex) {
+      bad("/executor/slurm_partition", ex.what());
     }
-    read_.oneOf("/on_failure", {"stop", "continue"});
+    c_.stopOnFailure = read_.oneOf("/on_failure", {"stop", "continue"}) == "stop";
   }
 
  private:
@@ -221,27 +244,30 @@ class Checker {
     return f;
   }
 
-  void surfaceRanges(const json& ranges, bool screeningSkipped) const {
+  void surfaceRanges(const json& ranges) const {
     if (!ranges.is_object()) bad("/surface/ranges", "must be an object {factor: [low, high]}");
+    auto& box = c_.surface.ranges.emplace();
     for (auto it = ranges.begin(); it != ranges.end(); ++it) {
       const std::string p = "/surface/ranges/" + it.key();
       factorIndex("/surface/ranges", it.key());
       const json& r = it.value();
       if (!r.is_array() || r.size() != 2 || !(number(p, r[0]) < number(p, r[1])))
         bad(p, "give [low, high] with low < high");
+      box[it.key()] = {r[0].get<double>(), r[1].get<double>()};
     }
     // Without screening's answer any factor may be significant, and each needs its range.
-    std::vector<std::size_t> needed = significant_;
+    const bool screeningSkipped = c_.screening.skip;
+    std::vector<std::size_t> needed = c_.screening.significant;
     if (!screeningSkipped)
       for (std::size_t i = 0; i < c_.factors.size(); ++i) needed.push_back(i);
     for (const auto i : needed) {
       const auto& name = c_.factors[i].factor.name;
-      if (!ranges.contains(name))
+      if (!box.contains(name))
         bad("/surface/ranges", "no range for factor " + name +
                                    (screeningSkipped ? std::string(" (it is significant)")
                                                      : std::string(" (screening may find any factor significant)")));
       auto point = centres();
-      for (const double end : {ranges[name][0].get<double>(), ranges[name][1].get<double>()}) {
+      for (const double end : box.at(name)) {
         point[i] = end;
         simulate(point, c_.baseSeed, "/surface/ranges/" + name, c_.factors[i].key + " = " + json(end).dump());
       }
@@ -251,10 +277,11 @@ class Checker {
   // The number of surface factors is screening's answer; where it is known, the design must
   // exist for it, and where not, for at least one count the screening could give.
   void surfaceDesignFits() const {
-    const std::string kind = read_.at("/surface/design");
+    const std::string& kind = c_.surface.design;
+    const auto& significant = c_.screening.significant;
     std::string why;
-    const std::size_t lo = significant_.empty() ? 1 : significant_.size();
-    const std::size_t hi = significant_.empty() ? c_.factors.size() : significant_.size();
+    const std::size_t lo = significant.empty() ? 1 : significant.size();
+    const std::size_t hi = significant.empty() ? c_.factors.size() : significant.size();
     for (std::size_t k = lo; k <= hi; ++k) {
       try {
         surfaceDesign(std::vector<doe::Factor>(k, {"x", 0, 1}), kind, 0);
@@ -267,29 +294,53 @@ class Checker {
   }
 
   void verification() const {
-    read_.integer("/verification/repeats", 2, kMaxRepeats);
-    read_.integer("/verification/rounds", 1, kMaxRounds);
-    read_.integer("/verification/first_seed", 0, kMaxSeed);
-    read_.within("/verification/alpha", 0, 1, true, true);
-    read_.within("/verification/tolerance_pct", 0, 100, true, false);
+    auto& v = c_.verification;
+    v.skip = read_.boolean("/verification/skip");
+    v.repeats = static_cast<unsigned>(read_.integer("/verification/repeats", 2, kMaxRepeats));
+    v.rounds = static_cast<unsigned>(read_.integer("/verification/rounds", 1, kMaxRounds));
+    v.firstSeed = static_cast<unsigned>(read_.integer("/verification/first_seed", 0, kMaxSeed));
+    v.alpha = read_.within("/verification/alpha", 0, 1, true, true);
+    v.tolerancePct = read_.within("/verification/tolerance_pct", 0, 100, true, false);
+    const json& render = read_.at("/verification/render");
+    if (!render.is_null() && !render.is_boolean()) bad("/verification/render", "must be true, false or null");
+    if (render.is_boolean()) v.render = render.get<bool>();
     const json& point = read_.at("/verification/point");
     if (point.is_null()) {
-      if (read_.boolean("/surface/skip"))
-        bad("/verification/point", "give the parameters to verify when skipping the surface");
+      if (c_.surface.skip) bad("/verification/point", "give the parameters to verify when skipping the surface");
       return;
     }
     if (!point.is_object()) bad("/verification/point", "must be an object {factor: value}");
     auto values = centres();
-    for (auto it = point.begin(); it != point.end(); ++it)
-      values[factorIndex("/verification/point", it.key())] = number("/verification/point/" + it.key(), it.value());
-    simulate(values, read_.at("/verification/first_seed").get<unsigned>(), "/verification/point",
-             "the point " + describe(values));
+    for (auto it = point.begin(); it != point.end(); ++it) {
+      const double value = number("/verification/point/" + it.key(), it.value());
+      values[factorIndex("/verification/point", it.key())] = value;
+      v.point[it.key()] = value;
+    }
+    simulate(values, v.firstSeed, "/verification/point", "the point " + describe(values));
   }
 
-  const CalibrateConfig& c_;
+  // Replicate fills of the design points use seeds base_seed, base_seed + 1, …; the
+  // verification's must be others, or a verification run would repeat a design run.
+  void seedsApart() const {
+    const unsigned replicates = std::max({c_.screening.replicates, c_.ascent.replicates, c_.surface.replicates});
+    const auto& v = c_.verification;
+    if (!v.skip && v.firstSeed < c_.baseSeed + replicates && v.firstSeed + v.rounds * v.repeats > c_.baseSeed)
+      bad("/verification/first_seed", "the verification seeds overlap the design seeds " + std::to_string(c_.baseSeed) +
+                                          "…" + std::to_string(c_.baseSeed + replicates - 1) +
+                                          " (base_seed and the stages' replicates)");
+  }
+
+  unsigned replicates(const std::string& pointer) const {
+    return static_cast<unsigned>(read_.integer(pointer, 1, kMaxReplicates));
+  }
+
+  std::size_t count(const std::string& pointer, int lo, int hi) const {
+    return static_cast<std::size_t>(read_.integer(pointer, lo, hi));
+  }
+
+  CalibrateConfig& c_;
   const fs::path& file_;
-  const ConfigReader read_;               // the stage and executor values, with the heap config's messages
-  std::vector<std::size_t> significant_;  // given when screening is skipped
+  const ConfigReader read_;  // the stage and executor values, with the heap config's messages
 };
 
 }  // namespace
@@ -299,12 +350,13 @@ bool isFactorName(const std::string& name) {
   return std::regex_match(name, pattern);
 }
 
-void checkCalibrateConfig(const CalibrateConfig& config, const fs::path& file) {
+void readCalibrateSettings(CalibrateConfig& config, const fs::path& file) {
   Checker check(config, file);
   check.target();
   check.seeds();
   check.factors();
   check.stages();
+  check.solve();
   check.executor();
 }
 

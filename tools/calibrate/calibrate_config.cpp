@@ -28,7 +28,7 @@ const json& calibrateDefaults() {
     "seed_key": "/fill/random_seed",
     "base_seed": 1,
     "screening": {"skip": false, "runs": 12, "center_points": 1, "replicates": 1, "alpha": 0.05, "significant": null},
-    "ascent": {"skip": false, "steps": 5, "replicates": 1, "best": null},
+    "ascent": {"skip": false, "steps": 5, "replicates": 1},
     "surface": {"skip": false, "design": "grid", "center_points": 0, "replicates": 1, "ranges": null},
     "solve": {"closest_to": null},
     "verification": {"skip": false, "repeats": 5, "first_seed": 1001, "alpha": 0.05, "point": null,
@@ -57,18 +57,14 @@ void checkResponse(CalibrateConfig& c, const fs::path& file) {
   c.response = c.json["response"];
   if (c.response != "geometric" && c.response != "image")
     bad(file, "/response", "must be \"geometric\" or \"image\", got \"" + c.response + "\"");
-  const json& render = c.verification["render"];
-  if (!render.is_null() && !render.is_boolean()) bad(file, "/verification/render", "must be true, false or null");
   if (c.response != "image") return;
   const bool simulationRenders = c.simulation["output"]["render"].get<bool>();
-  const bool designRuns = !c.screening["skip"].get<bool>() ||
-                          (!c.surface["ranges"].is_object() && !c.ascent["skip"].get<bool>()) ||
-                          !c.surface["skip"].get<bool>();
+  const bool designRuns = !c.screening.skip || (!c.surface.ranges && !c.ascent.skip) || !c.surface.skip;
   if (designRuns && !simulationRenders)
     bad(file, "/response",
         "\"image\" needs rendered heaps, but the simulation does not render (output/render is false): set "
         "/simulation/output/render to true (or \"set\": [\"output.render=true\"]), or use \"geometric\"");
-  if (!c.verification["skip"].get<bool>() && !(render.is_boolean() ? render.get<bool>() : simulationRenders))
+  if (!c.verification.skip && !c.verification.render.value_or(simulationRenders))
     bad(file, "/verification/render",
         "is false, but \"response\": \"image\" needs the verification runs rendered: set it to true or null");
 }
@@ -151,35 +147,7 @@ CalibrateConfig loadCalibrateConfig(const fs::path& file) {
   if (!c.simulation.contains(json::json_pointer(c.seedKey)))
     bad(file, "/seed_key", "'" + c.seedKey + "' is not a heap-config key");
   c.baseSeed = j["base_seed"].get<unsigned>();
-  checkCalibrateConfig(c, file);
-  // Replicate fills of the design points use seeds base_seed, base_seed + 1, …
-  unsigned replicates = 1;
-  for (const char* stage : {"screening", "ascent", "surface"})
-    replicates = std::max(replicates, j[stage]["replicates"].get<unsigned>());
-  const unsigned firstVerification = j["verification"]["first_seed"].get<unsigned>();
-  const unsigned verificationSeeds =
-      j["verification"]["rounds"].get<unsigned>() * j["verification"]["repeats"].get<unsigned>();
-  if (!j["verification"]["skip"].get<bool>() && firstVerification < c.baseSeed + replicates &&
-      firstVerification + verificationSeeds > c.baseSeed)
-    bad(file, "/verification/first_seed",
-        "the verification seeds overlap the design seeds " + std::to_string(c.baseSeed) + "…" +
-            std::to_string(c.baseSeed + replicates - 1) + " (base_seed and the stages' replicates)");
-  c.screening = j["screening"];
-  c.ascent = j["ascent"];
-  c.surface = j["surface"];
-  c.solve = j["solve"];
-  // closest_to names factors, so its keys cannot be in the defaults: checked here.
-  if (c.solve["closest_to"].is_null()) c.solve["closest_to"] = json::object();
-  if (!c.solve["closest_to"].is_object()) bad(file, "/solve/closest_to", "must be an object {factor: value}");
-  for (auto it = c.solve["closest_to"].begin(); it != c.solve["closest_to"].end(); ++it) {
-    const bool known = std::any_of(c.factors.begin(), c.factors.end(),
-                                   [&](const CalibrationFactor& f) { return f.factor.name == it.key(); });
-    if (!known) bad(file, "/solve/closest_to/" + it.key(), "names no factor");
-    if (!it.value().is_number()) bad(file, "/solve/closest_to/" + it.key(), "must be a number");
-  }
-  c.verification = j["verification"];
-  c.executor = j["executor"];
-  c.stopOnFailure = j["on_failure"] == "stop";  // "stop" or "continue" (calibrate_checks.cpp)
+  readCalibrateSettings(c, file);
   checkResponse(c, file);
   return c;
 }

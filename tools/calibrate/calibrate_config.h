@@ -7,7 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "calibrate_settings.h"
 #include "calibration_stages.h"
+#include "executor.h"
 #include "measure_report.h"
 #include "repose/doe/coding.h"
 
@@ -28,7 +30,12 @@ struct CalibrateConfig {
   std::vector<CalibrationFactor> factors;
   std::string seedKey;    ///< JSON pointer of the run's random seed
   unsigned baseSeed = 1;  ///< the design runs' first common seed (common random numbers)
-  nlohmann::json screening, ascent, surface, solve, verification, executor;
+  ScreeningSettings screening;
+  AscentSettings ascent;
+  SurfaceSettings surface;
+  SolveSettings solve;
+  VerificationSettings verification;
+  ExecutorOptions executor;   ///< as the config gives it; the command line may override it
   bool stopOnFailure = true;  ///< "on_failure": "stop" | "continue"
   nlohmann::json json;        ///< the whole config after defaults, for the report
 };

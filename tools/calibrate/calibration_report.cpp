@@ -175,61 +175,42 @@ Section ascentSection(const json& a, double target, const fs::path& plots, json&
   return sec;
 }
 
-Section surfaceSection(const json& s, double target, const fs::path& plots, json& report) {
-  Section sec{"Response surface", {}, {}, {}};
-  if (s.value("skipped", false)) {
-    sec.text.push_back("Skipped; the verification point was given.");
-    return sec;
-  }
-  sec.tables.push_back(designTable("Design and responses (as Table 11)", s["design"]));
-  sec.tables.push_back(anovaTable("ANOVA of the quadratic model (as Table 12)", s["analysis"]));
-  sec.tables.push_back(fitTable(s["analysis"]));
-  sec.text.push_back("Coded units: " + equation(s["analysis"]["coefficients"]));
-  sec.text.push_back("Actual units: " + equation(s["analysis"]["coefficients_actual"]));
-  Table chosen{"Chosen point (rule: " + s["rule"].dump() + ")", {}, {{}}};
-  for (std::size_t i = 0; i < s["chosen"].size(); ++i) {
-    chosen.header.push_back(s["design"]["factors"][i]);
-    chosen.rows[0].push_back(num(s["chosen"][i]));
-  }
-  chosen.header.push_back("predicted angle [deg]");
-  chosen.rows[0].push_back(num(s["predicted_deg"], "%.3f"));
-  sec.tables.push_back(chosen);
-  sec.text.push_back(std::to_string(s["target_curve"].size()) +
-                     " points on the target curve (report.json: surface/target_curve).");
+// One factor: the fitted parabola over the design's range, the runs, the target and the choice.
+void oneFactorSurfacePlot(Section& sec, const json& s, const std::string& tl, const fs::path& plots, json& report) {
   const auto& factors = s["design"]["factors"];
-  char tl[64];
-  std::snprintf(tl, sizeof tl, "%.4g", target);
-  if (factors.size() == 1) {
-    // One factor: the fitted parabola over the design's range, the runs, the target and the choice.
-    std::vector<std::vector<double>> runs, fitted;
-    double lo = 1e300, hi = -1e300;
-    for (const auto& r : s["design"]["runs"]) {
-      runs.push_back({r["x"][0].get<double>(), r["y"].get<double>()});
-      lo = std::min(lo, runs.back()[0]), hi = std::max(hi, runs.back()[0]);
-    }
-    for (int i = 0; i <= 100; ++i) {
-      const double x = lo + (hi - lo) * i / 100;
-      double y = 0;
-      for (const auto& c : s["analysis"]["coefficients_actual"]) {
-        const std::string t = c["term"];
-        const double b = c["estimate"].is_number() ? c["estimate"].get<double>() : 0.0;
-        y += b * (t == "Intercept" ? 1 : t.find("^2") != std::string::npos ? x * x : x);
-      }
-      fitted.push_back({x, y});
-    }
-    const std::vector<std::vector<double>> pick{{s["chosen"][0].get<double>(), s["predicted_deg"].get<double>()}};
-    plot(sec, "Fitted response with the target and the chosen point",
-         dataBlock("fit", fitted) + dataBlock("runs", runs) + dataBlock("chosen", pick) + "set xlabel " +
-             gnuplotQuote(factors[0].get<std::string>()) +
-             "\nset ylabel 'repose angle [deg]'\nset grid\nset key top left\n"
-             "plot $fit using 1:2 with lines lw 2 title 'quadratic fit', $runs using 1:2 with points pt 6 ps 1.5 "
-             "title 'design runs', " +
-             tl +
-             " with lines dt 2 lw 2 lc rgb '#c0392b' title 'target', $chosen using "
-             "1:2 with points pt 7 ps 2.5 lc rgb '#2ecc71' title 'chosen'\n",
-         plots / "surface.png", report);
-    return sec;
+  std::vector<std::vector<double>> runs, fitted;
+  double lo = 1e300, hi = -1e300;
+  for (const auto& r : s["design"]["runs"]) {
+    runs.push_back({r["x"][0].get<double>(), r["y"].get<double>()});
+    lo = std::min(lo, runs.back()[0]), hi = std::max(hi, runs.back()[0]);
   }
+  for (int i = 0; i <= 100; ++i) {
+    const double x = lo + (hi - lo) * i / 100;
+    double y = 0;
+    for (const auto& c : s["analysis"]["coefficients_actual"]) {
+      const std::string t = c["term"];
+      const double b = c["estimate"].is_number() ? c["estimate"].get<double>() : 0.0;
+      y += b * (t == "Intercept" ? 1 : t.find("^2") != std::string::npos ? x * x : x);
+    }
+    fitted.push_back({x, y});
+  }
+  const std::vector<std::vector<double>> pick{{s["chosen"][0].get<double>(), s["predicted_deg"].get<double>()}};
+  plot(sec, "Fitted response with the target and the chosen point",
+       dataBlock("fit", fitted) + dataBlock("runs", runs) + dataBlock("chosen", pick) + "set xlabel " +
+           gnuplotQuote(factors[0].get<std::string>()) +
+           "\nset ylabel 'repose angle [deg]'\nset grid\nset key top left\n"
+           "plot $fit using 1:2 with lines lw 2 title 'quadratic fit', $runs using 1:2 with points pt 6 ps 1.5 "
+           "title 'design runs', " +
+           tl +
+           " with lines dt 2 lw 2 lc rgb '#c0392b' title 'target', $chosen using "
+           "1:2 with points pt 7 ps 2.5 lc rgb '#2ecc71' title 'chosen'\n",
+       plots / "surface.png", report);
+}
+
+// Two or more factors: the target curve, the runs and the choice over the first two factors, on the
+// fitted surface's contours where there are exactly two.
+void twoFactorSurfacePlot(Section& sec, const json& s, const std::string& tl, const fs::path& plots, json& report) {
+  const auto& factors = s["design"]["factors"];
   // The fitted surface on a grid over the design's box, from the actual-unit coefficients.
   double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
   for (const auto& r : s["design"]["runs"])
@@ -289,11 +270,40 @@ Section surfaceSection(const json& s, double target, const fs::path& plots, json
   } else {
     script += "plot ";
   }
-  script += "$curve using 1:2 with lines lw 3 lc rgb '#c0392b' title 'target " + std::string(tl) +
+  script += "$curve using 1:2 with lines lw 3 lc rgb '#c0392b' title 'target " + tl +
             "°', $design using 1:2 with points pt 6 ps 1.5 lc rgb 'black' title 'design runs', "
             "$chosen using 1:2 with points pt 7 ps 2.5 lc rgb '#2ecc71' title 'chosen'\n";
   plot(sec, "Response surface (first two factors) with the target contour and the chosen point", script,
        plots / "surface.png", report);
+}
+
+Section surfaceSection(const json& s, double target, const fs::path& plots, json& report) {
+  Section sec{"Response surface", {}, {}, {}};
+  if (s.value("skipped", false)) {
+    sec.text.push_back("Skipped; the verification point was given.");
+    return sec;
+  }
+  sec.tables.push_back(designTable("Design and responses (as Table 11)", s["design"]));
+  sec.tables.push_back(anovaTable("ANOVA of the quadratic model (as Table 12)", s["analysis"]));
+  sec.tables.push_back(fitTable(s["analysis"]));
+  sec.text.push_back("Coded units: " + equation(s["analysis"]["coefficients"]));
+  sec.text.push_back("Actual units: " + equation(s["analysis"]["coefficients_actual"]));
+  Table chosen{"Chosen point (rule: " + s["rule"].dump() + ")", {}, {{}}};
+  for (std::size_t i = 0; i < s["chosen"].size(); ++i) {
+    chosen.header.push_back(s["design"]["factors"][i]);
+    chosen.rows[0].push_back(num(s["chosen"][i]));
+  }
+  chosen.header.push_back("predicted angle [deg]");
+  chosen.rows[0].push_back(num(s["predicted_deg"], "%.3f"));
+  sec.tables.push_back(chosen);
+  sec.text.push_back(std::to_string(s["target_curve"].size()) +
+                     " points on the target curve (report.json: surface/target_curve).");
+  char tl[64];
+  std::snprintf(tl, sizeof tl, "%.4g", target);
+  if (s["design"]["factors"].size() == 1)
+    oneFactorSurfacePlot(sec, s, tl, plots, report);
+  else
+    twoFactorSurfacePlot(sec, s, tl, plots, report);
   return sec;
 }
 

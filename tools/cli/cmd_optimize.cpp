@@ -114,15 +114,9 @@ std::vector<std::vector<double>> thin(const std::vector<std::vector<double>>& pt
   return out;
 }
 
-void runOptimize(const OptimizeOptions& o) {
-  std::vector<doe::ResponseModel> models;
-  for (const auto& file : o.models) models.push_back(readModelFile(file));
+// The models' goals: --target for one model, or one --goal per model.
+std::vector<doe::ResponseGoal> readGoals(const OptimizeOptions& o, const std::vector<doe::ResponseModel>& models) {
   const auto& first = models.front();
-  for (const auto& m : models) {
-    bool same = m.factors.size() == first.factors.size();
-    for (std::size_t f = 0; same && f < m.factors.size(); ++f) same = m.factors[f].name == first.factors[f].name;
-    if (!same) throw UsageError("the models must have the same factors in the same order");
-  }
   std::vector<doe::ResponseGoal> goals;
   if (!o.target.empty()) {
     if (models.size() != 1 || !o.goals.empty())
@@ -135,49 +129,82 @@ void runOptimize(const OptimizeOptions& o) {
       throw UsageError("give --target VALUE, or one --goal per model (" + std::to_string(models.size()) + ")");
     for (std::size_t m = 0; m < models.size(); ++m) goals.push_back(parseGoal(o.goals[m], models[m]));
   }
-  const auto bounds = parseBounds(o, first);
+  return goals;
+}
+
+std::vector<std::string> extrapolationWarnings(const std::vector<doe::Range>& bounds, const doe::ResponseModel& m) {
   std::vector<std::string> warnings;
   for (std::size_t f = 0; f < bounds.size(); ++f) {
-    const auto& factor = first.factors[f];
+    const auto& factor = m.factors[f];
     if (bounds[f].low < factor.low || bounds[f].high > factor.high)
       warnings.push_back("--bounds " + factor.name + "=" + formatNumber(bounds[f].low, 8) + ":" +
                          formatNumber(bounds[f].high, 8) + " reaches beyond the model's range of " + factor.name +
                          " (" + formatNumber(factor.low, 8) + " to " + formatNumber(factor.high, 8) +
                          "): the predictions there are extrapolated");
   }
-  for (const auto& w : warnings) std::cerr << "repose: warning: " << w << '\n';
+  return warnings;
+}
 
+// What `optimize` found: the target curve (one model with a target over two or more factors) and
+// the desirability optima.
+struct Optimum {
+  std::vector<doe::ResponseModel> models;
+  std::vector<doe::ResponseGoal> goals;
+  std::vector<doe::Range> bounds;
+  std::vector<std::string> warnings;
+  bool hasCurve = false;
+  doe::TargetCurveOptions curveOptions;
   doe::TargetCurve curve;
-  const bool wantCurve = models.size() == 1 && goals[0].goal == doe::Goal::target && first.factors.size() >= 2;
-  doe::TargetCurveOptions co;
-  co.grid = o.grid;
+  std::vector<doe::DesirabilitySolution> solutions;
+};
+
+Optimum optimize(const OptimizeOptions& o) {
+  Optimum r;
+  for (const auto& file : o.models) r.models.push_back(readModelFile(file));
+  const auto& first = r.models.front();
+  for (const auto& m : r.models) {
+    bool same = m.factors.size() == first.factors.size();
+    for (std::size_t f = 0; same && f < m.factors.size(); ++f) same = m.factors[f].name == first.factors[f].name;
+    if (!same) throw UsageError("the models must have the same factors in the same order");
+  }
+  r.goals = readGoals(o, r.models);
+  r.bounds = parseBounds(o, first);
+  r.warnings = extrapolationWarnings(r.bounds, first);
+  for (const auto& w : r.warnings) std::cerr << "repose: warning: " << w << '\n';
+  r.hasCurve = r.models.size() == 1 && r.goals[0].goal == doe::Goal::target && first.factors.size() >= 2;
+  r.curveOptions.grid = o.grid;
   if (!o.plane.empty()) {
     if (o.plane.size() != 2) throw UsageError("--plane: give two factors, e.g. A,B");
-    co.xFactor = factorIndex(first, o.plane[0], "--plane");
-    co.yFactor = factorIndex(first, o.plane[1], "--plane");
+    r.curveOptions.xFactor = factorIndex(first, o.plane[0], "--plane");
+    r.curveOptions.yFactor = factorIndex(first, o.plane[1], "--plane");
   }
-  if (wantCurve) curve = doe::targetCurve(first, goals[0].target, bounds, co);
-  const auto sols = doe::maximizeDesirability(models, goals, bounds, {o.starts, o.seed});
+  if (r.hasCurve) r.curve = doe::targetCurve(first, r.goals[0].target, r.bounds, r.curveOptions);
+  r.solutions = doe::maximizeDesirability(r.models, r.goals, r.bounds, {o.starts, o.seed});
+  return r;
+}
 
+nlohmann::json optimumJson(const OptimizeOptions& o, const Optimum& r) {
+  const auto& first = r.models.front();
   nlohmann::json j;
   j["responses"] = nlohmann::json::array();
-  for (const auto& m : models) j["responses"].push_back(m.response);
+  for (const auto& m : r.models) j["responses"].push_back(m.response);
   j["bounds"] = nlohmann::json::object();
-  for (std::size_t f = 0; f < bounds.size(); ++f) j["bounds"][first.factors[f].name] = {bounds[f].low, bounds[f].high};
+  for (std::size_t f = 0; f < r.bounds.size(); ++f)
+    j["bounds"][first.factors[f].name] = {r.bounds[f].low, r.bounds[f].high};
   auto pointJson = [&](const std::vector<double>& p) {
     nlohmann::json pj = nlohmann::json::object();
     for (std::size_t f = 0; f < p.size(); ++f) pj[first.factors[f].name] = p[f];
     return pj;
   };
-  j["warnings"] = warnings;
-  if (wantCurve) {
-    j["target"] = goals[0].target;
-    j["curve"] = {{"points_found", curve.pointCount()},
-                  {"predicted_range", {curve.lowest, curve.highest}},
+  j["warnings"] = r.warnings;
+  if (r.hasCurve) {
+    j["target"] = r.goals[0].target;
+    j["curve"] = {{"points_found", r.curve.pointCount()},
+                  {"predicted_range", {r.curve.lowest, r.curve.highest}},
                   {"branches", nlohmann::json::array()}};
-    for (const auto& branch : curve.branches) {
+    for (const auto& branch : r.curve.branches) {
       auto bj = nlohmann::json::array();
-      for (const auto& p : thin(branch, o.points, bounds)) {
+      for (const auto& p : thin(branch, o.points, r.bounds)) {
         auto pj = pointJson(p);
         pj["predicted"] = first.predict(p);
         bj.push_back(pj);
@@ -186,54 +213,62 @@ void runOptimize(const OptimizeOptions& o) {
     }
   }
   j["solutions"] = nlohmann::json::array();
-  for (std::size_t s = 0; s < sols.size() && s < o.solutions; ++s)
-    j["solutions"].push_back({{"settings", pointJson(sols[s].settings)},
-                              {"predicted", sols[s].responses},
-                              {"desirability", sols[s].individual},
-                              {"overall_desirability", sols[s].overall}});
+  for (std::size_t s = 0; s < r.solutions.size() && s < o.solutions; ++s)
+    j["solutions"].push_back({{"settings", pointJson(r.solutions[s].settings)},
+                              {"predicted", r.solutions[s].responses},
+                              {"desirability", r.solutions[s].individual},
+                              {"overall_desirability", r.solutions[s].overall}});
+  return j;
+}
 
-  std::string text;
-  if (o.json) {
-    text = j.dump(2) + "\n";
-  } else {
-    std::vector<std::string> header;
-    for (const auto& f : first.factors) header.push_back(f.name);
-    if (wantCurve) {
-      text += "Settings where " + first.response + " = " + formatNumber(goals[0].target, 8) + " inside the bounds: ";
-      if (curve.branches.empty())
-        text += "none: on the search grid of " + first.factors[co.xFactor].name + " and " +
-                first.factors[co.yFactor].name + " the model predicts " + formatNumber(curve.lowest, 6) + " to " +
-                formatNumber(curve.highest, 6) + "\n";
-      else
-        text += std::to_string(curve.branches.size()) + " curve branch(es), points along each:\n";
-      auto h = header;
-      h.push_back("predicted");
-      for (std::size_t bi = 0; bi < curve.branches.size(); ++bi) {
-        std::vector<std::vector<std::string>> rows;
-        for (const auto& p : thin(curve.branches[bi], o.points, bounds)) {
-          std::vector<std::string> cells;
-          for (double v : p) cells.push_back(formatNumber(v, 6));
-          cells.push_back(formatNumber(first.predict(p), 8));
-          rows.push_back(cells);
-        }
-        text += "\nbranch " + std::to_string(bi + 1) + "\n" + formatTable(h, rows);
-      }
-      text += "\n";
-    }
-    text += "Desirability optima (Derringer-Suich), best first:\n";
-    auto h = header;
-    for (const auto& m : models) h.push_back(m.response);
-    h.push_back("D");
+std::string curveText(const OptimizeOptions& o, const Optimum& r) {
+  const auto& first = r.models.front();
+  const auto& curve = r.curve;
+  std::string text =
+      "Settings where " + first.response + " = " + formatNumber(r.goals[0].target, 8) + " inside the bounds: ";
+  if (curve.branches.empty())
+    text += "none: on the search grid of " + first.factors[r.curveOptions.xFactor].name + " and " +
+            first.factors[r.curveOptions.yFactor].name + " the model predicts " + formatNumber(curve.lowest, 6) +
+            " to " + formatNumber(curve.highest, 6) + "\n";
+  else
+    text += std::to_string(curve.branches.size()) + " curve branch(es), points along each:\n";
+  std::vector<std::string> header;
+  for (const auto& f : first.factors) header.push_back(f.name);
+  header.push_back("predicted");
+  for (std::size_t bi = 0; bi < curve.branches.size(); ++bi) {
     std::vector<std::vector<std::string>> rows;
-    for (std::size_t s = 0; s < sols.size() && s < o.solutions; ++s) {
+    for (const auto& p : thin(curve.branches[bi], o.points, r.bounds)) {
       std::vector<std::string> cells;
-      for (double v : sols[s].settings) cells.push_back(formatNumber(v, 6));
-      for (double v : sols[s].responses) cells.push_back(formatNumber(v, 7));
-      cells.push_back(formatNumber(sols[s].overall, 4));
+      for (double v : p) cells.push_back(formatNumber(v, 6));
+      cells.push_back(formatNumber(first.predict(p), 8));
       rows.push_back(cells);
     }
-    text += formatTable(h, rows);
+    text += "\nbranch " + std::to_string(bi + 1) + "\n" + formatTable(header, rows);
   }
+  return text + "\n";
+}
+
+std::string optimumText(const OptimizeOptions& o, const Optimum& r) {
+  std::string text = r.hasCurve ? curveText(o, r) : "";
+  text += "Desirability optima (Derringer-Suich), best first:\n";
+  std::vector<std::string> header;
+  for (const auto& f : r.models.front().factors) header.push_back(f.name);
+  for (const auto& m : r.models) header.push_back(m.response);
+  header.push_back("D");
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t s = 0; s < r.solutions.size() && s < o.solutions; ++s) {
+    std::vector<std::string> cells;
+    for (double v : r.solutions[s].settings) cells.push_back(formatNumber(v, 6));
+    for (double v : r.solutions[s].responses) cells.push_back(formatNumber(v, 7));
+    cells.push_back(formatNumber(r.solutions[s].overall, 4));
+    rows.push_back(cells);
+  }
+  return text + formatTable(header, rows);
+}
+
+void runOptimize(const OptimizeOptions& o) {
+  const auto r = optimize(o);
+  const std::string text = o.json ? optimumJson(o, r).dump(2) + "\n" : optimumText(o, r);
   if (o.output.empty())
     std::cout << text;
   else

@@ -209,42 +209,40 @@ json sizeJson(const Eigen::Vector3d& sizeMetres) {
   return {{"x", 1e3 * sizeMetres.x()}, {"y", 1e3 * sizeMetres.y()}, {"z", 1e3 * sizeMetres.z()}};
 }
 
-void runShape(const ShapeOptions& o) {
-  const ShapeSource src = sourceFrom(o);
-  const auto start = std::chrono::steady_clock::now();
-
-  // The solid on a grid, its exact volume and its target bounding box.
+// The solid to fill: on a grid, with its exact volume, its target bounding box and its surface.
+struct Solid {
   dem::VoxelGrid grid;
-  double solidVolume = 0;
+  double volume = 0;
   Eigen::Vector3d lower, upper;
   dem::TriangleMesh surface;
-  if (src.seed) {
-    grid = dem::voxeliseSeed(*src.seed, src.voxels);
-    solidVolume = dem::seedVolume(*src.seed);
-    upper = 0.5 * Eigen::Vector3d(src.seed->length, src.seed->width, src.seed->thickness);
-    lower = -upper;
-    surface = dem::extractSurface(grid);
-  } else {
-    grid = dem::voxeliseMesh(*src.mesh, src.voxels);
-    solidVolume = dem::meshVolume(*src.mesh);
-    dem::meshBounds(*src.mesh, lower, upper);
-    surface = *src.mesh;
-  }
-  dem::SphereFillOptions fill;
-  fill.sphereCount = src.spheres;
-  fill.minRadius = src.minRadius;
-  fill.outsideWeight = src.outsideWeight;
-  const auto filled = dem::fillSpheres(grid, fill);
-  // The union is measured on a grid twice as fine as the fill's, independent of it.
-  const auto measures = dem::measureClump(filled.shape, grid.voxelSize / 2);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+};
 
-  const Eigen::Vector3d bbox = measures.upper - measures.lower, target = upper - lower;
+Solid solidOf(const ShapeSource& src) {
+  Solid s;
+  if (src.seed) {
+    s.grid = dem::voxeliseSeed(*src.seed, src.voxels);
+    s.volume = dem::seedVolume(*src.seed);
+    s.upper = 0.5 * Eigen::Vector3d(src.seed->length, src.seed->width, src.seed->thickness);
+    s.lower = -s.upper;
+    s.surface = dem::extractSurface(s.grid);
+  } else {
+    s.grid = dem::voxeliseMesh(*src.mesh, src.voxels);
+    s.volume = dem::meshVolume(*src.mesh);
+    dem::meshBounds(*src.mesh, s.lower, s.upper);
+    s.surface = *src.mesh;
+  }
+  return s;
+}
+
+json shapeReport(const ShapeSource& src, const Solid& solid, const dem::SphereFillOptions& fill,
+                 const dem::SphereFillResult& filled, const dem::ClumpMeasures& measures, double seconds) {
+  const Eigen::Vector3d bbox = measures.upper - measures.lower, target = solid.upper - solid.lower;
+  const auto& grid = solid.grid;
   json report = {
       {"source", src.description},
       {"volume_mm3", 1e9 * measures.unionVolume},
-      {"solid_volume_mm3", 1e9 * solidVolume},
-      {"volume_error_pct", 100 * (measures.unionVolume / solidVolume - 1)},
+      {"solid_volume_mm3", 1e9 * solid.volume},
+      {"volume_error_pct", 100 * (measures.unionVolume / solid.volume - 1)},
       {"bbox_mm", sizeJson(bbox)},
       {"target_mm", sizeJson(target)},
       {"bbox_error_pct",
@@ -268,8 +266,40 @@ void runShape(const ShapeOptions& o) {
   if (src.seed) {
     const double eq1 = dem::seedVolumeEq1(src.seed->length, src.seed->width, src.seed->thickness);
     report["eq1_volume_mm3"] = 1e9 * eq1;
-    report["solid_vs_eq1_pct"] = 100 * (solidVolume / eq1 - 1);
+    report["solid_vs_eq1_pct"] = 100 * (solid.volume / eq1 - 1);
   }
+  return report;
+}
+
+void printShape(const ShapeSource& src, const Solid& solid, const dem::ClumpMeasures& measures, const json& report) {
+  const auto& grid = solid.grid;
+  const Eigen::Vector3d bbox = measures.upper - measures.lower, target = solid.upper - solid.lower;
+  std::printf("%d spheres in %.2f s (grid %d x %d x %d, voxel %.3f mm)\n", src.spheres,
+              report["fill"]["seconds"].get<double>(), grid.count.x(), grid.count.y(), grid.count.z(),
+              1e3 * grid.voxelSize);
+  std::printf("volume: clump %.2f mm3, solid %.2f mm3, error %+.2f %%\n", 1e9 * measures.unionVolume,
+              1e9 * solid.volume, report["volume_error_pct"].get<double>());
+  if (src.seed)
+    std::printf("solid vs paper's Eq. 1 (%.2f mm3): %+.2f %%\n", report["eq1_volume_mm3"].get<double>(),
+                report["solid_vs_eq1_pct"].get<double>());
+  std::printf("bounding box: clump %.2f x %.2f x %.2f mm, target %.2f x %.2f x %.2f mm\n", 1e3 * bbox.x(),
+              1e3 * bbox.y(), 1e3 * bbox.z(), 1e3 * target.x(), 1e3 * target.y(), 1e3 * target.z());
+  std::printf("sphere radius: min %.3f mm, max %.3f mm\n", 1e3 * measures.minRadius, 1e3 * measures.maxRadius);
+}
+
+void runShape(const ShapeOptions& o) {
+  const ShapeSource src = sourceFrom(o);
+  const auto start = std::chrono::steady_clock::now();
+  const Solid solid = solidOf(src);
+  dem::SphereFillOptions fill;
+  fill.sphereCount = src.spheres;
+  fill.minRadius = src.minRadius;
+  fill.outsideWeight = src.outsideWeight;
+  const auto filled = dem::fillSpheres(solid.grid, fill);
+  // The union is measured on a grid twice as fine as the fill's, independent of it.
+  const auto measures = dem::measureClump(filled.shape, solid.grid.voxelSize / 2);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  json report = shapeReport(src, solid, fill, filled, measures, seconds);
 
   // Everything is computed; only now are files written (each atomically).
   const fs::path templateFile = o.output, stlFile = besideOutput(o.output, o.stl, ".stl"),
@@ -277,9 +307,9 @@ void runShape(const ShapeOptions& o) {
   char caption[160];
   std::snprintf(caption, sizeof caption, "%d spheres, volume error %+.2f %%, r_min %.3f mm", src.spheres,
                 report["volume_error_pct"].get<double>(), 1e3 * measures.minRadius);
-  const auto png = clumpPreviewPng(filled.shape, lower, upper, caption);
+  const auto png = clumpPreviewPng(filled.shape, solid.lower, solid.upper, caption);
   writeFileAtomically(pngFile, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-  writeFileAtomically(stlFile, binaryStl(surface, 1e3, "repose shape: solid [mm]"));
+  writeFileAtomically(stlFile, binaryStl(solid.surface, 1e3, "repose shape: solid [mm]"));
   writeFileAtomically(templateFile, clumpTemplateJson(filled.shape, report).dump(2) + "\n");
 
   if (o.json) {
@@ -287,16 +317,7 @@ void runShape(const ShapeOptions& o) {
     std::cout << report.dump(2) << '\n';
     return;
   }
-  std::printf("%d spheres in %.2f s (grid %d x %d x %d, voxel %.3f mm)\n", src.spheres, seconds, grid.count.x(),
-              grid.count.y(), grid.count.z(), 1e3 * grid.voxelSize);
-  std::printf("volume: clump %.2f mm3, solid %.2f mm3, error %+.2f %%\n", 1e9 * measures.unionVolume, 1e9 * solidVolume,
-              report["volume_error_pct"].get<double>());
-  if (src.seed)
-    std::printf("solid vs paper's Eq. 1 (%.2f mm3): %+.2f %%\n", report["eq1_volume_mm3"].get<double>(),
-                report["solid_vs_eq1_pct"].get<double>());
-  std::printf("bounding box: clump %.2f x %.2f x %.2f mm, target %.2f x %.2f x %.2f mm\n", 1e3 * bbox.x(),
-              1e3 * bbox.y(), 1e3 * bbox.z(), 1e3 * target.x(), 1e3 * target.y(), 1e3 * target.z());
-  std::printf("sphere radius: min %.3f mm, max %.3f mm\n", 1e3 * measures.minRadius, 1e3 * measures.maxRadius);
+  printShape(src, solid, measures, report);
   std::printf("wrote %s, %s, %s\n", templateFile.c_str(), stlFile.c_str(), pngFile.c_str());
 }
 
