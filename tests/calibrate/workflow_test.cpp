@@ -1,7 +1,9 @@
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <doctest/doctest.h>
@@ -23,6 +25,7 @@ json workflowConfig() {
   return json::parse(R"({
     "simulation": {"name": "tiny", "seed": {"spheres": 5}, "fill": {"count": 150},
                    "measure": {"azimuth_slices": 1}, "output": {"render": false}},
+    "response": "geometric",
     "target": {"mean_deg": 20.0, "sd_deg": 1.5, "n": 5},
     "factors": [{"name": "A", "key": "/seed_seed/static_friction", "low": 0.3, "high": 0.5}],
     "screening": {"skip": true, "significant": ["A"]},
@@ -46,16 +49,30 @@ CalibrateConfig load(const fs::path& dir, const json& config) {
 }
 
 // Finishes every run of a manifest as if simulated: a geometric angle of 50° per unit of the
-// seed-seed static friction, plus `offset` per run in turn (−0.5, +0.5, …).
-void finishRuns(const fs::path& manifest, double offset) {
+// seed-seed static friction, plus `offset` per run in turn (−0.5, +0.5, …); with `image`, rendered
+// too, its two views 3° and 5° above the geometric angle.
+void finishRuns(const fs::path& manifest, double offset, bool image = false) {
   const auto m = readManifest(manifest);
   const RunStore store(m.workdir);
   for (std::size_t i = 0; i < m.hashes.size(); ++i) {
     const double mu = store.point(m.hashes[i])["seed_seed"]["static_friction"];
     const double angle = 50 * mu + (i % 2 == 0 ? -offset : offset);
-    std::ofstream(store.runDir(m.hashes[i]) / "result.json")
-        << json{{"complete", true}, {"geometric", {{"mean_deg", angle}}}}.dump();
+    json result{{"complete", true}, {"geometric", {{"mean_deg", angle}}}};
+    if (image)
+      result["image"] = {
+          {"views",
+           {{{"azimuth_deg", 0}, {"left_deg", angle + 3}, {"right_deg", angle + 3}, {"mean_deg", angle + 3}},
+            {{"azimuth_deg", 90}, {"left_deg", angle + 5}, {"right_deg", angle + 5}, {"mean_deg", angle + 5}}}},
+          {"mean_deg", angle + 4},
+          {"sd_deg", std::sqrt(2.0)},
+          {"se_deg", 1.0}};
+    std::ofstream(store.runDir(m.hashes[i]) / "result.json") << result.dump();
   }
+}
+
+std::string readAll(const fs::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 }  // namespace
@@ -119,5 +136,35 @@ TEST_CASE("calibrate workflow: plan returns each stage's manifest, the finished 
   CHECK(r["calibrated"]["/seed_seed/static_friction"].get<double>() == doctest::Approx(0.4));
   CHECK(fs::exists(dir / "work" / "calibrated.json"));
   CHECK(fs::exists(dir / "work" / "report.json"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("calibrate workflow: the image angle is the default response, the geometric one is shown beside it") {
+  const auto dir = freshDir("image");
+  auto j = workflowConfig();
+  j.erase("response");
+  j["simulation"]["output"]["render"] = true;
+  const auto config = load(dir, j);
+  CHECK(config.response == "image");
+  const CalibrationOptions options{dir / "work", config.executor, true};
+  finishRuns(runCalibration(config, options).planned->manifest, 0, true);
+  finishRuns(runCalibration(config, options).planned->manifest, 0.5, true);
+  const auto done = runCalibration(config, options);
+  REQUIRE_FALSE(done.planned.has_value());
+  const json& runs = done.report["ascent"]["design"]["runs"];
+  CHECK(done.report["ascent"]["design"]["response"] == "image");
+  REQUIRE(runs.size() == 3);
+  for (const auto& r : runs) {
+    CHECK(r["y"].get<double>() == doctest::Approx(r["geometric_deg"][0].get<double>() + 4));
+    CHECK(r["image_deg"][0] == r["y"]);
+    CHECK(r["image_se_deg"][0] == 1.0);
+  }
+  // The image angle reaches the target 20° one step earlier than the geometric one would: A 0.3
+  // reads 15 + 4.
+  CHECK(done.report["ascent"]["best_step"] == 1);
+  CHECK(done.report["verification"]["runs"][0]["image_sd_deg"].get<double>() == doctest::Approx(std::sqrt(2.0)));
+  const std::string md = readAll(dir / "work" / "report.md");
+  CHECK(md.find("| image angle [deg] (calibrated) |") != std::string::npos);
+  CHECK(md.find("| geometric angle [deg] |") != std::string::npos);
   fs::remove_all(dir);
 }

@@ -33,10 +33,11 @@ inline const json kTinySimulation = json::parse(R"({
   "output": {"render": false}, "solver": {"threads": 1}})");
 
 // A calibration of the seed-seed static friction alone that runs only the ascent (3 steps) and a
-// verification of 2 repeats at a given point: 5 runs.
+// verification of 2 repeats at a given point: 5 runs, unrendered, so on the geometric angle.
 inline json tinyCalibration() {
   return {
       {"simulation", kTinySimulation},
+      {"response", "geometric"},
       {"target", {{"mean_deg", 20.0}, {"sd_deg", 1.5}, {"n", 5}}},
       {"factors", json::array({{{"name", "A"}, {"key", "/seed_seed/static_friction"}, {"low", 0.3}, {"high", 0.5}}})},
       {"screening", {{"skip", true}, {"significant", {"A"}}}},

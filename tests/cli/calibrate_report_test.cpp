@@ -69,11 +69,11 @@ json photoCalibration(const json& photos) {
   return c;
 }
 
-// Two photos as the target, the image angle as the response, and a verification of 2 runs.
+// Two photos as the target, the image angle as the response (the default), and a verification of
+// 2 runs.
 json imageCalibration(const CalibrateScratch& s) {
   s.copyPhotos({"sh361-like-clean.png", "sh363-like-plate.jpg"});
   auto c = photoCalibration("photos");
-  c["response"] = "image";
   c["verification"]["skip"] = false;
   return c;
 }
@@ -179,6 +179,10 @@ TEST_CASE("calibrate report: rendered verification heaps next to the target phot
     CHECK(v["values_deg"][i].get<double>() == result["image"]["mean_deg"].get<double>());
     CHECK(v["values_deg"][i].get<double>() != result["geometric"]["mean_deg"].get<double>());
     REQUIRE(v["runs"][i]["views"].size() == 2);
+    // Its uncertainty over the 2 views: their SD, and the standard error of their mean.
+    const double left = result["image"]["views"][0]["mean_deg"], right = result["image"]["views"][1]["mean_deg"];
+    CHECK(v["runs"][i]["image_sd_deg"].get<double>() == doctest::Approx(std::abs(left - right) / std::sqrt(2.0)));
+    CHECK(v["runs"][i]["image_se_deg"].get<double>() == doctest::Approx(std::abs(left - right) / 2));
     for (const auto& view : v["runs"][i]["views"]) CHECK(fs::exists(work / view["file"].get<std::string>()));
   }
   const std::string html = readWhole(work / "report.html");
@@ -194,5 +198,6 @@ TEST_CASE("calibrate report: rendered verification heaps next to the target phot
   CHECK(embedded == 6);
   const std::string md = readWhole(work / "report.md");
   CHECK(md.find("](plots/heap-1002-0.png)") != std::string::npos);
+  CHECK(md.find("| SE of the image angle [deg] |") != std::string::npos);
   CHECK(fs::exists(work / "plots" / "heap-1002-0.png"));
 }

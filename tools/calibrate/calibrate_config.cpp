@@ -23,7 +23,7 @@ const json& calibrateDefaults() {
     "simulation": null,
     "set": [],
     "target": {"mean_deg": null, "sd_deg": 0, "n": 0, "values": [], "photos": null, "note": ""},
-    "response": "geometric",
+    "response": "image",
     "factors": null,
     "seed_key": "/fill/random_seed",
     "base_seed": 1,

@@ -73,13 +73,15 @@ void addHeaps(const json& v, const fs::path& workdir, const fs::path& plots, Rep
     return;
   }
   ReportTable table{"Verification runs: geometric and rendered-image angle",
-                    {"random seed", "geometric [deg]", "image, mean of views [deg]", "run folder"},
+                    {"random seed", "geometric [deg]", "image, mean of views [deg]", "SD of views [deg]",
+                     "SE of the image angle [deg]", "run folder"},
                     {}};
   std::size_t shown = 0;
   std::vector<std::string> errors;
   for (const auto& r : v["runs"]) {
-    table.rows.push_back(
-        {r["seed"].dump(), degrees(r["geometric_deg"], "%.2f"), degrees(r["image_deg"], "%.2f"), r["run"]});
+    table.rows.push_back({r["seed"].dump(), degrees(r["geometric_deg"], "%.2f"), degrees(r["image_deg"], "%.2f"),
+                          degrees(r.value("image_sd_deg", json()), "%.2f"),
+                          degrees(r.value("image_se_deg", json()), "%.2f"), r["run"]});
     if (r.contains("image_error"))
       errors.push_back("seed " + r["seed"].dump() + ": " + r["image_error"].get<std::string>());
     for (const auto& view : r["views"]) {

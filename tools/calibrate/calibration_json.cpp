@@ -1,6 +1,7 @@
 #include "calibration_json.h"
 
 #include <cmath>
+#include <optional>
 
 #include "doe_json.h"
 #include "view_files.h"
@@ -15,13 +16,50 @@ json number(double v) {
   return jsonNumber(v);
 }
 
+json optionalNumber(const std::optional<double>& v) {
+  return v ? jsonNumber(*v) : json();
+}
+
 }  // namespace
 
-json designJson(const std::vector<doe::Factor>& factors, const std::vector<DesignPoint>& points) {
+json designJson(const std::vector<doe::Factor>& factors, const std::vector<DesignPoint>& points,
+                const std::string& response) {
   json names = json::array(), runs = json::array();
   for (const auto& f : factors) names.push_back(f.name);
-  for (const auto& p : points) runs.push_back({{"x", p.x}, {"y", p.mean()}, {"values", p.values}, {"seeds", p.seeds}});
-  return {{"factors", names}, {"runs", runs}};
+  for (const auto& p : points) {
+    json geometric = json::array(), image = json::array(), sd = json::array(), se = json::array();
+    for (const auto& a : p.angles) {
+      geometric.push_back(a.geometricDeg);
+      image.push_back(optionalNumber(a.imageDeg));
+      sd.push_back(optionalNumber(a.imageSdDeg));
+      se.push_back(optionalNumber(a.imageSeDeg));
+    }
+    runs.push_back({{"x", p.x},
+                    {"y", p.mean()},
+                    {"values", p.values},
+                    {"seeds", p.seeds},
+                    {"geometric_deg", geometric},
+                    {"image_deg", image},
+                    {"image_sd_deg", sd},
+                    {"image_se_deg", se}});
+  }
+  return {{"factors", names}, {"response", response}, {"runs", runs}};
+}
+
+RunAngles runAngles(const json& result) {
+  RunAngles a;
+  a.geometricDeg = result.at("geometric").at("mean_deg").get<double>();
+  if (!result.contains("image") || !result["image"].contains("mean_deg")) return a;
+  const json& image = result["image"];
+  a.imageDeg = image["mean_deg"].get<double>();
+  const json& sd = image.contains("sd_deg") ? image["sd_deg"] : image.value("spread_deg", json());
+  if (sd.is_number()) a.imageSdDeg = sd.get<double>();
+  const auto views = image.value("views", json::array()).size();
+  if (image.contains("se_deg") && image["se_deg"].is_number())
+    a.imageSeDeg = image["se_deg"].get<double>();
+  else if (a.imageSdDeg && views > 1)
+    a.imageSeDeg = *a.imageSdDeg / std::sqrt(static_cast<double>(views));
+  return a;
 }
 
 json targetJson(const TargetSample& t) {
@@ -53,15 +91,17 @@ json verificationJson(const Verification& v, const std::vector<double>& values, 
 
 json heapRunJson(unsigned seed, const std::string& hash, const json& result, const std::filesystem::path& workdir) {
   const std::filesystem::path run = std::filesystem::path("runs") / hash;
+  const auto angles = runAngles(result);
   json j = {{"seed", seed},
             {"run", run.string()},
-            {"geometric_deg", result.at("geometric").at("mean_deg")},
-            {"image_deg", nullptr},
+            {"geometric_deg", angles.geometricDeg},
+            {"image_deg", optionalNumber(angles.imageDeg)},
+            {"image_sd_deg", optionalNumber(angles.imageSdDeg)},
+            {"image_se_deg", optionalNumber(angles.imageSeDeg)},
             {"views", json::array()}};
   if (!result.contains("image")) return j;
   const json& image = result["image"];
   if (image.contains("error")) j["image_error"] = image["error"];
-  if (image.contains("mean_deg")) j["image_deg"] = image["mean_deg"];
   for (const auto& v : image.value("views", json::array())) {
     json view = {{"azimuth_deg", v["azimuth_deg"]},
                  {"left_deg", v["left_deg"]},

@@ -72,12 +72,22 @@ struct SurfaceAnalysis {
 SurfaceAnalysis analyzeSurface(const std::vector<doe::Factor>& surface, const doe::Matrix& actual,
                                const std::vector<double>& y, double target, const SolveRule& rule);
 
+/// A finished run's two repose angles (docs/CALIBRATE.md "response"): the geometric one, and the
+/// image one when its heap was rendered and measured, with its uncertainty over the views.
+struct RunAngles {
+  double geometricDeg = 0;
+  std::optional<double> imageDeg;    ///< mean over the rendered views
+  std::optional<double> imageSdDeg;  ///< SD of the views' angles
+  std::optional<double> imageSeDeg;  ///< standard error of their mean
+};
+
 /// One design point's finished runs: its fills (seeds) and their responses.
 struct DesignPoint {
-  std::vector<double> x;        ///< the point in the stage's factors (actual units)
-  std::vector<double> values;   ///< the responses of its finished runs [deg], one per replicate fill
-  std::vector<unsigned> seeds;  ///< their fill seeds
-  double mean() const;          ///< over the replicates
+  std::vector<double> x;          ///< the point in the stage's factors (actual units)
+  std::vector<double> values;     ///< the responses of its finished runs [deg], one per replicate fill
+  std::vector<unsigned> seeds;    ///< their fill seeds
+  std::vector<RunAngles> angles;  ///< both angles of each of those runs
+  double mean() const;            ///< over the replicates
 };
 
 /// A design stage's results: per point (for the tables and the ascent's choice) and per run

@@ -21,9 +21,15 @@ using nlohmann::json;
 
 namespace {
 
-// A stage's responses, one per run (nothing for a failed run when the config says to go on), or
-// nothing at all when --plan stopped at the stage.
-using StageResponses = std::optional<std::vector<std::optional<double>>>;
+// A finished run: the response the calibration uses, and both its angles.
+struct FinishedRun {
+  double response = 0;
+  RunAngles angles;
+};
+
+// A stage's runs (nothing for a failed run when the config says to go on), or nothing at all when
+// --plan stopped at the stage.
+using StageRuns = std::optional<std::vector<std::optional<FinishedRun>>>;
 
 class Calibration {
  public:
@@ -59,10 +65,10 @@ class Calibration {
  private:
   // The response of a finished run: its geometric or its image angle (docs/CALIBRATE.md
   // "response"); a run without the image angle it should have is an error saying why.
-  std::optional<double> response(const json& result, std::string& error) const {
-    if (c_.response == "geometric") return result.at("geometric").at("mean_deg").get<double>();
-    if (result.contains("image") && result["image"].contains("mean_deg"))
-      return result["image"]["mean_deg"].get<double>();
+  std::optional<FinishedRun> finished(const json& result, std::string& error) const {
+    const RunAngles angles = runAngles(result);
+    if (c_.response == "geometric") return FinishedRun{angles.geometricDeg, angles};
+    if (angles.imageDeg) return FinishedRun{*angles.imageDeg, angles};
     error = "no image angle in result.json (" +
             (result.contains("image") ? "rendering failed: " + result["image"].value("error", std::string("?"))
                                       : std::string("the run was not rendered")) +
@@ -70,10 +76,10 @@ class Calibration {
     return std::nullopt;
   }
 
-  // Runs (or finds finished) the points of one stage; returns each run's response. `hashesOut`,
-  // if given, receives the runs' hashes in order.
-  StageResponses runStage(const std::string& stage, const std::vector<json>& points,
-                          std::vector<std::string>* hashesOut = nullptr) {
+  // Runs (or finds finished) the points of one stage. `hashesOut`, if given, receives the runs'
+  // hashes in order.
+  StageRuns runStage(const std::string& stage, const std::vector<json>& points,
+                     std::vector<std::string>* hashesOut = nullptr) {
     std::vector<std::string> hashes;
     for (const auto& p : points) hashes.push_back(store_.add(p));
     const fs::path manifest = store_.writeManifest(stage, hashes);
@@ -85,12 +91,12 @@ class Calibration {
       return std::nullopt;
     }
     if (!pending.empty()) execute(stage, manifest, pending, hashes);
-    std::vector<std::optional<double>> y;
+    std::vector<std::optional<FinishedRun>> y;
     json failures = json::array();
     for (std::size_t i = 0; i < hashes.size(); ++i) {
       std::string why;
       if (const auto r = store_.result(hashes[i])) {
-        if (const auto value = response(*r, why)) {
+        if (const auto value = finished(*r, why)) {
           y.push_back(value);
           continue;
         }
@@ -144,13 +150,14 @@ class Calibration {
     if (!y) return std::nullopt;
     DesignRuns d;
     for (std::size_t i = 0; i < design.size(); ++i) {
-      DesignPoint p{coords[i], {}, {}};
+      DesignPoint p{coords[i], {}, {}, {}};
       for (std::size_t r = 0; r < seeds.size(); ++r)
-        if (const auto& v = (*y)[i * seeds.size() + r]) {
-          p.values.push_back(*v);
+        if (const auto& run = (*y)[i * seeds.size() + r]) {
+          p.values.push_back(run->response);
           p.seeds.push_back(seeds[r]);
+          p.angles.push_back(run->angles);
           d.runRows.push_back(coords[i]);
-          d.runValues.push_back(*v);
+          d.runValues.push_back(run->response);
         }
       d.indexOfPoint.push_back(p.values.empty() ? std::nullopt : std::optional<std::size_t>(d.points.size()));
       if (!p.values.empty()) d.points.push_back(std::move(p));
@@ -200,7 +207,7 @@ class Calibration {
     const auto runs = runDesign("screening", s.replicates, design, design);
     if (!runs) return std::nullopt;
     const auto a = analyzeScreening(factors(), runs->runRows, runs->runValues, s.alpha);
-    report_["screening"] = {{"design", designJson(factors(), runs->points)},
+    report_["screening"] = {{"design", designJson(factors(), runs->points, c_.response)},
                             {"analysis", analysisJson(a.analysis)},
                             {"alpha", s.alpha},
                             {"significant", namesOf(a.significant)}};
@@ -230,7 +237,7 @@ class Calibration {
     std::size_t best = 0;  // the chosen point's index in the full path
     for (std::size_t i = 0; i < path.size(); ++i)
       if (runs->indexOfPoint[i] == choice.best) best = i;
-    report_["ascent"] = {{"design", designJson(factors(), runs->points)},
+    report_["ascent"] = {{"design", designJson(factors(), runs->points, c_.response)},
                          {"relative_error_pct", choice.relativeErrorPct},
                          {"best_step", best + 1}};
     path_ = path;
@@ -264,7 +271,7 @@ class Calibration {
     const auto a = analyzeSurface(box, runs->runRows, runs->runValues, c_.target.mean, rule);
     fit_ = SurfaceFit{a, box, significant, rule};
     for (std::size_t k = 0; k < significant.size(); ++k) chosen[significant[k]] = a.chosen[k];
-    report_["surface"] = {{"design", designJson(box, runs->points)},
+    report_["surface"] = {{"design", designJson(box, runs->points, c_.response)},
                           {"analysis", analysisJson(a.analysis)},
                           {"target_curve", a.curve},
                           {"chosen", a.chosen},
@@ -296,7 +303,7 @@ class Calibration {
     json heaps = json::array();
     for (std::size_t i = 0; i < y->size(); ++i) {
       if (!(*y)[i]) continue;
-      values.push_back(*(*y)[i]);
+      values.push_back((*y)[i]->response);
       kept.push_back(seeds[i]);
       heaps.push_back(heapRunJson(seeds[i], hashes[i], *store_.result(hashes[i]), store_.workdir()));
     }

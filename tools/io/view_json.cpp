@@ -1,5 +1,8 @@
 #include "view_json.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace repose::cli {
 
 nlohmann::json viewsToJson(const image::MultiViewMeasurement& m) {
@@ -19,11 +22,23 @@ nlohmann::json viewsToJson(const image::MultiViewMeasurement& m) {
                      {"base_width_px", h.baseWidthPx},
                      {"warnings", h.warnings}});
   }
+  // The views are samples of one heap's angle around its axis: their SD and the standard error
+  // of their mean are the image angle's uncertainty for this heap; the span flags a lopsided one.
+  double lowest = 0, highest = 0;
+  for (std::size_t i = 0; i < m.views.size(); ++i) {
+    const double v = m.views[i].measurement.meanDeg;
+    lowest = i == 0 ? v : std::min(lowest, v);
+    highest = i == 0 ? v : std::max(highest, v);
+  }
+  const auto n = m.views.size();
   return {{"views", views},
+          {"n_views", n},
           {"mean_deg", m.meanDeg},
           {"left_mean_deg", m.leftMeanDeg},
           {"right_mean_deg", m.rightMeanDeg},
-          {"spread_deg", m.spreadDeg}};
+          {"sd_deg", m.spreadDeg},
+          {"se_deg", n > 1 ? nlohmann::json(m.spreadDeg / std::sqrt(static_cast<double>(n))) : nlohmann::json()},
+          {"span_deg", highest - lowest}};
 }
 
 }  // namespace repose::cli
