@@ -2,6 +2,8 @@
 
 #include "repose/doe/coding.h"
 
+using namespace repose;
+
 // Design coding throughput (the DEM benchmarks join here).
 static void BM_EncodeDesign(benchmark::State& state) {
   const std::vector<doe::Factor> f{{"A", 0.2, 0.6}, {"B", 0.01, 0.09}, {"C", 0.3, 0.7}, {"D", 0.01, 0.09}};

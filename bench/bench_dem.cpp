@@ -2,6 +2,8 @@
 
 #include "repose/dem/scenarios.h"
 
+using namespace repose;
+
 // DEM throughput on a dense bed settling in a box under gravity: arguments are spheres,
 // spheres per clump, OpenMP threads. The bed is a packed lattice of aligned clumps (bounding
 // boxes touching) that has already run 300 steps, so contacts and history are in their steady

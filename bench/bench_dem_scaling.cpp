@@ -5,6 +5,8 @@
 #include "moving_lattice.h"
 #include "repose/dem/world.h"
 
+using namespace repose;
+
 // Cost of one DEM step against the number of spheres (docs/PERFORMANCE.md "DEM vs LIGGGHTS",
 // issue 4: "cost grows linearly with the number of spheres"), on the lattice of moving_lattice.h.
 // Each size runs alone for a second, so sizes run minutes apart see different hosts;

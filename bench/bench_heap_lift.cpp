@@ -44,6 +44,8 @@
 #include "repose/dem/timestep.h"
 #include "repose/dem/world.h"
 
+using namespace repose;
+
 namespace {
 
 // The benchmark material (issue 4): seed-like solid against Q235 steel.

@@ -3,6 +3,8 @@
 #include "repose/image/heap_profile.h"
 #include "repose/image/synthetic_heap.h"
 
+using namespace repose;
+
 // The heap-profile pipeline (measureHeap, default options) on synthetic photos: a 12-MP photo
 // (4000 × 3000) with a plate band, noise 5 and 1 px blur, and smaller sizes for the scaling.
 // The photo is decoded once outside the loop: this times the measurement, not the JPEG decoder.

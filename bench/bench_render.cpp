@@ -3,6 +3,8 @@
 #include "repose/image/cone_heap.h"
 #include "repose/image/render.h"
 
+using namespace repose;
+
 // One view of a heap of ~50,000 spheres at 2000 × 1500 px (issue 7: under 2 s per view).
 // The heap: a filled 30° cone of 1 mm spheres, 49 mm high (about 170 mm across), at 8 px/mm, so
 // that it fills most of the image width like a photo. Arguments: supersampling k, exact depth.

@@ -28,6 +28,8 @@
 #include "repose/dem/world.h"
 #include "spread.h"
 
+using namespace repose;
+
 namespace {
 
 struct Options {

@@ -7,6 +7,8 @@
 
 #include "repose/doe/stats.h"
 
+using namespace repose;
+
 namespace {
 
 std::vector<double> normalSample(std::size_t n, unsigned seed) {

@@ -81,10 +81,10 @@ inline std::vector<DumpSphere> readLiggghtsDump(const std::string& path) {
 }
 
 /// Reads a multisphere template ("x y z r" per line, '#' comments) scaled by `scale` (mm → m: 1e-3).
-inline dem::ClumpShape readClumpTemplate(const std::string& path, double scale) {
+inline repose::dem::ClumpShape readClumpTemplate(const std::string& path, double scale) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open clump template '" + path + "'");
-  dem::ClumpShape shape;
+  repose::dem::ClumpShape shape;
   std::string line;
   for (std::size_t lineNo = 1; std::getline(in, line); ++lineNo) {
     line = line.substr(0, line.find('#'));
@@ -103,8 +103,8 @@ inline dem::ClumpShape readClumpTemplate(const std::string& path, double scale) 
 /// The rigid motion that carries the template's sphere centres onto `placed` (same order):
 /// least-squares rotation by the Kabsch SVD method (Kabsch 1976), translation from the
 /// centroids. `rmsError` [m] returns the fit residual (0 for an exact rigid copy).
-inline dem::Pose fitClumpPose(const dem::ClumpShape& shape, const std::vector<Eigen::Vector3d>& placed,
-                              double& rmsError) {
+inline repose::dem::Pose fitClumpPose(const repose::dem::ClumpShape& shape, const std::vector<Eigen::Vector3d>& placed,
+                                      double& rmsError) {
   const std::size_t n = shape.centres.size();
   if (placed.size() != n) throw std::invalid_argument("fitClumpPose: sphere count differs from the template");
   Eigen::Vector3d cTemplate = Eigen::Vector3d::Zero(), cPlaced = Eigen::Vector3d::Zero();
@@ -120,7 +120,7 @@ inline dem::Pose fitClumpPose(const dem::ClumpShape& shape, const std::vector<Ei
   Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
   d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;  // no reflection
   const Eigen::Matrix3d rotation = svd.matrixV() * d * svd.matrixU().transpose();
-  dem::Pose pose;
+  repose::dem::Pose pose;
   pose.orientation = Eigen::Quaterniond(rotation).normalized();
   pose.position = cPlaced - rotation * cTemplate;
   double sum = 0;

@@ -18,21 +18,21 @@
 namespace bench {
 
 /// The lattice of N spheres on `threads` threads, settled under its weight (2,000 untimed steps).
-inline dem::World movingLattice(int spheres, int threads, bool shuffled) {
+inline repose::dem::World movingLattice(int spheres, int threads, bool shuffled) {
   constexpr double r = 0.003, vertical = 2 * r, lateral = 2 * r * 1.02;
   constexpr int layers = 10;
   const int columns = (spheres + layers - 1) / layers;
   const int nx = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(columns))));
-  dem::WorldDef def;
+  repose::dem::WorldDef def;
   def.threads = threads;
-  dem::World world(def);
-  const dem::MaterialId seed = world.addMaterial({8.4e6, 0.35, 461});
-  const dem::MaterialId steel = world.addMaterial({8.2e10, 0.28, 7850});
+  repose::dem::World world(def);
+  const repose::dem::MaterialId seed = world.addMaterial({8.4e6, 0.35, 461});
+  const repose::dem::MaterialId steel = world.addMaterial({8.2e10, 0.28, 7850});
   world.setPairProperties(seed, seed, {0.41, 0.4, 0.05});
   world.setPairProperties(seed, steel, {0.41, 0.4, 0.05});
   const Eigen::Vector3d drift(0.2, 0, 0);
   world.addPlane({Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), steel, drift});
-  const dem::ClumpTypeId ball = world.addClumpType({{Eigen::Vector3d::Zero()}, {r}}, seed);
+  const repose::dem::ClumpTypeId ball = world.addClumpType({{Eigen::Vector3d::Zero()}, {r}}, seed);
   std::vector<Eigen::Vector3d> centres;
   for (int k = 0; k < spheres; ++k) {
     const int column = k / layers, layer = k % layers;
@@ -40,7 +40,7 @@ inline dem::World movingLattice(int spheres, int threads, bool shuffled) {
   }
   if (shuffled) std::shuffle(centres.begin(), centres.end(), std::mt19937(12345));
   for (const Eigen::Vector3d& c : centres) {
-    dem::ClumpInit init{dem::Pose{c}};
+    repose::dem::ClumpInit init{repose::dem::Pose{c}};
     init.velocity = drift;
     world.addClump(ball, init);
   }

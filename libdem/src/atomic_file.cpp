@@ -5,7 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace dem {
+namespace repose::dem {
 
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary) {
   const std::string tmp = path + ".tmp";
@@ -28,4 +28,4 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
   }
 }
 
-}  // namespace dem
+}  // namespace repose::dem

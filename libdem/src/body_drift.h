@@ -9,7 +9,7 @@
 #include "small_angle.h"
 #include "world_impl.h"
 
-namespace dem {
+namespace repose::dem {
 
 namespace drift_detail {
 
@@ -126,4 +126,4 @@ inline bool World::Impl::driftBody(std::size_t b, const DriftStep& d, const Body
   return far;
 }
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -15,7 +15,7 @@
 #include <array>
 #include <cstdint>
 
-namespace dem {
+namespace repose::dem {
 
 struct CellOrder {
   std::array<int, 3> axis{0, 1, 2};              ///< slowest first
@@ -37,4 +37,4 @@ struct CellOrder {
   }
 };
 
-}  // namespace dem
+}  // namespace repose::dem

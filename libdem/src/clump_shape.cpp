@@ -1,6 +1,6 @@
 #include "repose/dem/clump_shape.h"
 
-namespace dem {
+namespace repose::dem {
 
 ClumpShape scaledClumpShape(const ClumpShape& shape, double factor) {
   ClumpShape out = shape;
@@ -9,4 +9,4 @@ ClumpShape scaledClumpShape(const ClumpShape& shape, double factor) {
   return out;
 }
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -27,7 +27,7 @@
 #include "body_drift.h"
 #include "world_impl.h"
 
-namespace dem {
+namespace repose::dem {
 
 double World::Impl::pairContacts(std::size_t i, std::int64_t& touching, Eigen::Vector3d& force,
                                  Eigen::Vector3d& torque) {
@@ -514,4 +514,4 @@ void World::Impl::partitionBodies(std::size_t parts, bool workEstimated) {
     }
 }
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -15,7 +15,7 @@
 #include "body_drift.h"
 #include "world_impl.h"
 
-namespace dem {
+namespace repose::dem {
 
 bool World::Impl::driftAndPlace() {
   const std::size_t nb = bodies.size();
@@ -81,4 +81,4 @@ void World::Impl::guard(std::int64_t unstableBody) const {
   throw UnstableRunError(msg.str(), why.str(), steps, time, dt);
 }
 
-}  // namespace dem
+}  // namespace repose::dem

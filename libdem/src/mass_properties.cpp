@@ -9,7 +9,7 @@
 
 #include <Eigen/Eigenvalues>
 
-namespace dem {
+namespace repose::dem {
 
 namespace {
 
@@ -111,4 +111,4 @@ MassProperties scaledMassProperties(const MassProperties& properties, double fac
   return p;
 }
 
-}  // namespace dem
+}  // namespace repose::dem

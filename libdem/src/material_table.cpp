@@ -6,7 +6,7 @@
 
 #include "contact/damping.h"
 
-namespace dem {
+namespace repose::dem {
 
 MaterialId MaterialTable::add(const MaterialDef& m) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("addMaterial: " + what); };
@@ -56,4 +56,4 @@ void MaterialTable::rebuild() {
     }
 }
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -4,7 +4,7 @@
 
 #include "repose/dem/types.h"
 
-namespace dem {
+namespace repose::dem {
 
 /// Pre-mixed constants of one material pair (DESIGN.md mixing rules), read by the contact loop.
 struct PairConstants {
@@ -34,4 +34,4 @@ class MaterialTable {
   std::vector<PairConstants> table_;
 };
 
-}  // namespace dem
+}  // namespace repose::dem

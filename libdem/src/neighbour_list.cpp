@@ -13,7 +13,7 @@
 
 #include "world_impl.h"
 
-namespace dem {
+namespace repose::dem {
 
 void World::Impl::buildList() {
   const std::size_t n = spheres.size();
@@ -317,4 +317,4 @@ bool World::Impl::nearAWall(std::size_t s) const {
   return near;
 }
 
-}  // namespace dem
+}  // namespace repose::dem

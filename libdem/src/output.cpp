@@ -10,7 +10,7 @@
 
 #include "atomic_file.h"
 
-namespace dem {
+namespace repose::dem {
 
 void writeSpheresCsv(const World& world, const std::string& path) {
   writeFileAtomically(path, [&world](std::ostream& out) {
@@ -132,4 +132,4 @@ void VtkSeries::write(const World& world) {
   });
 }
 
-}  // namespace dem
+}  // namespace repose::dem

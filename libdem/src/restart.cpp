@@ -11,7 +11,7 @@
 #include "atomic_file.h"
 #include "world_impl.h"
 
-namespace dem {
+namespace repose::dem {
 
 namespace {
 
@@ -334,4 +334,4 @@ World World::loadRestart(const std::string& path) {
   return world;
 }
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -5,7 +5,7 @@
 #include <random>
 #include <stdexcept>
 
-namespace dem {
+namespace repose::dem {
 
 ClumpShape seedLikeClump(int spheres, double radius) {
   if (spheres < 1 || !(radius > 0)) throw std::invalid_argument("seedLikeClump: need spheres >= 1 and radius > 0");
@@ -66,4 +66,4 @@ World makeBoxBed(const BedDef& d) {
   return world;
 }
 
-}  // namespace dem
+}  // namespace repose::dem

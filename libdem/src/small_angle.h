@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace dem {
+namespace repose::dem {
 
 /// sin t and cos t. A DEM body turns by ω Δt ≲ 1e-3 rad per step, where the truncated Taylor
 /// series (to t⁹ and t¹⁰) is exact in double precision (the first dropped term is below
@@ -47,4 +47,4 @@ inline CosSinc cosSinc(double t2) {
   return {cosSeries(t2), sincSeries(t2)};
 }
 
-}  // namespace dem
+}  // namespace repose::dem

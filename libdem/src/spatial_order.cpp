@@ -14,7 +14,7 @@
 #include "cell_order.h"
 #include "world_impl.h"
 
-namespace dem {
+namespace repose::dem {
 
 namespace {
 
@@ -163,4 +163,4 @@ bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell, const st
   return true;
 }
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace dem {
+namespace repose::dem {
 
 double rayleighTimeStep(double radius, double density, double shearModulus, double poisson) {
   auto require = [](bool ok, const char* name, double value) {
@@ -19,4 +19,4 @@ double rayleighTimeStep(double radius, double density, double shearModulus, doub
   return std::numbers::pi * radius * std::sqrt(density / shearModulus) / (0.1631 * poisson + 0.8766);
 }
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -13,7 +13,7 @@
 #include "repose/dem/timestep.h"
 #include "world_impl.h"
 
-namespace dem {
+namespace repose::dem {
 
 namespace {
 
@@ -586,4 +586,4 @@ void World::Impl::ensureReady() {
   }
 }
 
-}  // namespace dem
+}  // namespace repose::dem

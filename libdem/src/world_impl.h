@@ -17,7 +17,7 @@
 #include "material_table.h"
 #include "repose/dem/world.h"
 
-namespace dem {
+namespace repose::dem {
 
 /// A clump template: sphere offsets in the principal frame, stored once.
 struct ClumpType {
@@ -394,4 +394,4 @@ struct World::Impl {
   }
 };
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -8,7 +8,7 @@
 
 #include "tail_probability.h"
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -361,4 +361,4 @@ Analysis analyze(const Matrix& actual, const std::vector<double>& y, const std::
   return a;
 }
 
-}  // namespace doe
+}  // namespace repose::doe

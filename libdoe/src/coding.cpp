@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -44,4 +44,4 @@ Matrix decode(const Matrix& coded, const std::vector<Factor>& factors) {
   return mapRows(coded, factors, [](const Factor& f, double v) { return decode(f, v); });
 }
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -3,7 +3,7 @@
 
 #include "repose/doe/design.h"
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -38,4 +38,4 @@ Matrix boxBehnken(std::size_t k) {
   return m;
 }
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -5,7 +5,7 @@
 #include "design_size.h"
 #include "repose/doe/design.h"
 
-namespace doe {
+namespace repose::doe {
 
 double ccdAlpha(std::size_t k, const CcdOptions& o) {
   if (k < 2) throw std::invalid_argument("a central composite design needs at least 2 factors");
@@ -58,4 +58,4 @@ Matrix centralComposite(std::size_t k, const CcdOptions& o) {
   return withCentrePoints(std::move(m), o.axialCentres);
 }
 
-}  // namespace doe
+}  // namespace repose::doe

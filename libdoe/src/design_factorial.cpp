@@ -4,7 +4,7 @@
 #include "design_size.h"
 #include "repose/doe/design.h"
 
-namespace doe {
+namespace repose::doe {
 
 Matrix fullFactorial(std::size_t k, int levels) {
   if (k == 0) throw std::invalid_argument("a factorial design needs at least one factor");
@@ -80,4 +80,4 @@ Matrix fractionalFactorial(std::size_t k, const std::vector<std::string>& genera
   return m;
 }
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -3,7 +3,7 @@
 
 #include "repose/doe/design.h"
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -42,4 +42,4 @@ Matrix plackettBurman(std::size_t runs, std::size_t factors) {
   return m;
 }
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -6,7 +6,7 @@
 #include "design_size.h"
 #include "repose/doe/design.h"
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -80,4 +80,4 @@ Matrix stepPath(const std::vector<double>& start, const std::vector<double>& ste
   return m;
 }
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -4,7 +4,7 @@
 
 #include "repose/doe/design.h"
 
-namespace doe::detail {
+namespace repose::doe::detail {
 
 namespace {
 
@@ -26,4 +26,4 @@ void requireDesignSize(double runs, double factors, const std::string& design) {
                          count(static_cast<double>(kMaxDesignValues)) + " values");
 }
 
-}  // namespace doe::detail
+}  // namespace repose::doe::detail

@@ -5,7 +5,7 @@
 
 #include <Eigen/QR>
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -121,4 +121,4 @@ Fit fitLeastSquares(const ModelTerms& terms, const Matrix& x, const std::vector<
   return fitLeastSquares(modelMatrix(terms, x), yv, terms, options);
 }
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -8,7 +8,7 @@
 #include "repose/doe/design.h"
 #include "repose/doe/optimize.h"
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -167,4 +167,4 @@ std::vector<DesirabilitySolution> maximizeDesirability(const std::vector<Respons
   return found;
 }
 
-}  // namespace doe
+}  // namespace repose::doe

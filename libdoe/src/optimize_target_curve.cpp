@@ -7,7 +7,7 @@
 
 #include "repose/doe/optimize.h"
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -171,4 +171,4 @@ TargetCurve targetCurve(const ResponseModel& model, double target, const std::ve
   return curve;
 }
 
-}  // namespace doe
+}  // namespace repose::doe

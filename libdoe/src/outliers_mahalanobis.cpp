@@ -7,7 +7,7 @@
 #include "repose/doe/stats_distributions.h"
 #include "stats_checks.h"
 
-namespace doe {
+namespace repose::doe {
 
 MahalanobisOutliers mahalanobisOutliers(const Eigen::MatrixXd& X, const MahalanobisOptions& o) {
   const std::string test = "Mahalanobis distance";
@@ -43,4 +43,4 @@ MahalanobisOutliers mahalanobisOutliers(const Eigen::MatrixXd& X, const Mahalano
   return r;
 }
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -4,7 +4,7 @@
 #include "repose/doe/outliers.h"
 #include "stats_checks.h"
 
-namespace doe {
+namespace repose::doe {
 
 TukeyFences tukeyFences(std::span<const double> x, const TukeyFenceOptions& o) {
   const std::string test = "Tukey fences";
@@ -42,4 +42,4 @@ TukeyFences tukeyFences(std::span<const double> x, const TukeyFenceOptions& o) {
   return f;
 }
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -3,7 +3,7 @@
 
 #include "repose/doe/optimize.h"
 
-namespace doe {
+namespace repose::doe {
 
 double ResponseModel::predict(const std::vector<double>& actual) const {
   return predictAtActual(factors, terms, coded, actual);
@@ -15,4 +15,4 @@ ResponseModel responseModel(const Analysis& a, const std::string& response, cons
   return ResponseModel{response, a.factors, a.terms, a.coded, *lo, *hi};
 }
 
-}  // namespace doe
+}  // namespace repose::doe

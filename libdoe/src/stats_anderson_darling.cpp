@@ -5,7 +5,7 @@
 #include "repose/doe/stats_normality.h"
 #include "stats_checks.h"
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -39,4 +39,4 @@ AndersonDarling andersonDarling(std::span<const double> x) {
   return r;
 }
 
-}  // namespace doe
+}  // namespace repose::doe

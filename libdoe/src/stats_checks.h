@@ -12,7 +12,7 @@
 
 // Input checks shared by the statistical tests: each failure is one std::invalid_argument whose
 // message names the test and says what is wrong, e.g. "Shapiro-Wilk test needs at least 3 values, got 2".
-namespace doe::detail {
+namespace repose::doe::detail {
 
 inline std::string formatValue(double v) {
   char buf[32];
@@ -64,4 +64,4 @@ inline void requireProbability(double p, const std::string& what, const std::str
   if (!(p > 0 && p < 1)) throw std::invalid_argument(test + ": " + what + " must be in (0, 1), got " + formatValue(p));
 }
 
-}  // namespace doe::detail
+}  // namespace repose::doe::detail

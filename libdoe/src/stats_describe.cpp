@@ -8,7 +8,7 @@
 
 #include "stats_checks.h"
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -152,4 +152,4 @@ Description describe(std::span<const double> x, QuantileType quantileType) {
   return d;
 }
 
-}  // namespace doe
+}  // namespace repose::doe

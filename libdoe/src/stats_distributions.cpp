@@ -9,7 +9,7 @@
 
 #include "stats_checks.h"
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -151,4 +151,4 @@ double betaQuantile(double p, double a, double b) {
       [=](double x) { return gsl_cdf_beta_Q(x, a, b); }, [=](double x) { return gsl_ran_beta_pdf(x, a, b); });
 }
 
-}  // namespace doe
+}  // namespace repose::doe

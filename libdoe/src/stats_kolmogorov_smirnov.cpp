@@ -8,7 +8,7 @@
 #include "repose/doe/stats_distributions.h"
 #include "stats_checks.h"
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -244,4 +244,4 @@ KolmogorovSmirnov ksTwoSample(std::span<const double> x, std::span<const double>
   return r;
 }
 
-}  // namespace doe
+}  // namespace repose::doe

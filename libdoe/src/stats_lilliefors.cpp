@@ -6,7 +6,7 @@
 #include "repose/doe/stats_normality.h"
 #include "stats_checks.h"
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -49,4 +49,4 @@ Lilliefors lilliefors(std::span<const double> x) {
   return r;
 }
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -8,7 +8,7 @@
 #include "repose/doe/stats_distributions.h"
 #include "stats_checks.h"
 
-namespace doe {
+namespace repose::doe {
 
 OneWayAnova oneWayAnova(const std::vector<std::vector<double>>& groups, const std::vector<std::string>& labels) {
   const std::string test = "one-way ANOVA";
@@ -91,4 +91,4 @@ OneWayAnova oneWayAnova(std::span<const double> values, const std::vector<std::s
   return oneWayAnova(groups, labels);
 }
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -6,7 +6,7 @@
 #include "repose/doe/stats_normality.h"
 #include "stats_checks.h"
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -118,4 +118,4 @@ ShapiroWilk shapiroWilk(std::span<const double> x) {
   return r;
 }
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -8,7 +8,7 @@
 #include "repose/doe/stats_distributions.h"
 #include "stats_checks.h"
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -136,4 +136,4 @@ TTest pairedTTest(std::span<const double> x, std::span<const double> y, const TT
                 static_cast<double>(s.n - 1), std::fabs(s.mean), o, test);
 }
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -7,7 +7,7 @@
 #include "repose/doe/stats_distributions.h"
 #include "stats_checks.h"
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -65,4 +65,4 @@ VarianceFTest varianceFTest(std::span<const double> x, std::span<const double> y
   return varianceFTest(summarize(x), summarize(y), o);
 }
 
-}  // namespace doe
+}  // namespace repose::doe

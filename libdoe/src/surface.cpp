@@ -8,7 +8,7 @@
 
 #include "design_size.h"
 
-namespace doe {
+namespace repose::doe {
 
 QuadraticForm quadraticForm(const ModelTerms& terms, const Eigen::VectorXd& coefficients) {
   const auto k = static_cast<Eigen::Index>(terms.factors.size());
@@ -77,4 +77,4 @@ Matrix steepestAscent(const QuadraticForm& q, double step, std::size_t steps, bo
   return path;
 }
 
-}  // namespace doe
+}  // namespace repose::doe

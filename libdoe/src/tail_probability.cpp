@@ -5,7 +5,7 @@
 
 #include <gsl/gsl_cdf.h>
 
-namespace doe::detail {
+namespace repose::doe::detail {
 
 double fUpperTail(double F, double df1, double df2) {
   if (std::isnan(F) || df1 <= 0 || df2 <= 0) return std::numeric_limits<double>::quiet_NaN();
@@ -19,4 +19,4 @@ double tTwoSided(double t, double df) {
   return 2 * gsl_cdf_tdist_Q(std::abs(t), df);
 }
 
-}  // namespace doe::detail
+}  // namespace repose::doe::detail

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace doe {
+namespace repose::doe {
 
 namespace {
 
@@ -199,4 +199,4 @@ Eigen::MatrixXd modelMatrix(const ModelTerms& m, const Matrix& x) {
   return X;
 }
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -7,7 +7,7 @@
 
 #include "repose/image/heap_stages.h"
 
-namespace image {
+namespace repose::image {
 
 namespace {
 
@@ -135,4 +135,4 @@ BaseLine findBaseLine(const cv::Mat& filledMask, const cv::Mat& gray) {
   return {y, false};
 }
 
-}  // namespace image
+}  // namespace repose::image

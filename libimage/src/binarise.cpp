@@ -4,7 +4,7 @@
 
 #include "repose/image/heap_stages.h"
 
-namespace image {
+namespace repose::image {
 
 void toGray(const cv::Mat& image, cv::Mat& gray) {
   if (image.empty()) throw std::runtime_error("empty image (no pixels)");
@@ -54,4 +54,4 @@ bool heapIsDark(const cv::Mat& bright, Polarity polarity) {
   return 2 * brightCount > total;
 }
 
-}  // namespace image
+}  // namespace repose::image

@@ -3,7 +3,7 @@
 
 #include "repose/image/heap_stages.h"
 
-namespace image {
+namespace repose::image {
 
 Boundaries extractBoundaries(const cv::Mat& heapMask, const cv::Mat& gray, double threshold, bool darkHeap) {
   Boundaries b;
@@ -78,4 +78,4 @@ SideFit fitSide(std::span<const cv::Point2d> points, FitMethod method) {
   return s;
 }
 
-}  // namespace image
+}  // namespace repose::image

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
-namespace image {
+namespace repose::image {
 
 namespace {
 
@@ -65,4 +65,4 @@ std::vector<Sphere> coneHeapSpheres(const ConeHeap& h) {
   return out;
 }
 
-}  // namespace image
+}  // namespace repose::image

@@ -4,7 +4,7 @@
 
 #include "photo_decoders.h"
 
-namespace image::detail {
+namespace repose::image::detail {
 
 int exifOrientation(std::span<const unsigned char> d) {
   // "Exif\0\0", then a TIFF header (byte order, 42, offset of IFD0) and IFD0's 12-byte entries.
@@ -58,4 +58,4 @@ void applyExifOrientation(cv::Mat& image, int orientation) {
   }
 }
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

@@ -8,7 +8,7 @@
 #include "label_scratch.h"
 #include "repose/image/heap_stages.h"
 
-namespace image {
+namespace repose::image {
 
 void selectHeap(const cv::Mat& filledMask, int baseY, cv::Mat& heap) {
   if (baseY <= 0 || baseY > filledMask.rows)
@@ -49,4 +49,4 @@ void selectHeap(const cv::Mat& filledMask, int baseY, cv::Mat& heap) {
                              " px high");
 }
 
-}  // namespace image
+}  // namespace repose::image

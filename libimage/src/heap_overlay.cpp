@@ -7,7 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-namespace image {
+namespace repose::image {
 
 namespace {
 
@@ -53,4 +53,4 @@ cv::Mat drawMeasurementOverlay(const cv::Mat& image, const HeapMeasurement& m) {
   return out;
 }
 
-}  // namespace image
+}  // namespace repose::image

@@ -9,7 +9,7 @@
 #include "repose/image/heap_overlay.h"
 #include "repose/image/heap_stages.h"
 
-namespace image {
+namespace repose::image {
 
 namespace {
 
@@ -177,4 +177,4 @@ HeapMeasurement measureHeap(const cv::Mat& image, const MeasureOptions& o) {
   return r;
 }
 
-}  // namespace image
+}  // namespace repose::image

@@ -7,7 +7,7 @@
 #include "label_scratch.h"
 #include "repose/image/heap_stages.h"
 
-namespace image {
+namespace repose::image {
 
 int defaultCloseKernelPx(cv::Size size) {
   return std::max(3, (std::min(size.width, size.height) / 200) | 1);
@@ -42,4 +42,4 @@ void closeAndFillHoles(const cv::Mat& heapMask, int kernelPx, cv::Mat& filled) {
   }
 }
 
-}  // namespace image
+}  // namespace repose::image

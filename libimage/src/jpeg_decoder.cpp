@@ -10,7 +10,7 @@
 
 #include "photo_decoders.h"
 
-namespace image::detail {
+namespace repose::image::detail {
 
 namespace {
 
@@ -156,4 +156,4 @@ Photo decodeJpeg(std::span<const unsigned char> data) {
   return photo;
 }
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

@@ -1,10 +1,10 @@
 #include "label_scratch.h"
 
-namespace image::detail {
+namespace repose::image::detail {
 
 cv::Mat& labelScratch() {
   thread_local cv::Mat labels;
   return labels;
 }
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

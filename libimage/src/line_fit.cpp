@@ -9,7 +9,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-namespace image {
+namespace repose::image {
 
 namespace {
 
@@ -99,4 +99,4 @@ double reposeAngleDeg(double slope) {
   return std::atan(std::abs(slope)) * 180 / std::numbers::pi;
 }
 
-}  // namespace image
+}  // namespace repose::image

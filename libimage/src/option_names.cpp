@@ -2,7 +2,7 @@
 
 #include "repose/image/heap_profile.h"
 
-namespace image {
+namespace repose::image {
 
 std::string toString(ThresholdMethod m) {
   switch (m) {
@@ -52,4 +52,4 @@ FitMethod parseFitMethod(const std::string& name) {
   throw std::invalid_argument("unknown fit method '" + name + "' (valid: ols, huber)");
 }
 
-}  // namespace image
+}  // namespace repose::image

@@ -4,7 +4,7 @@
 
 #include "repose/image/render.h"
 
-namespace image::detail {
+namespace repose::image::detail {
 
 namespace {
 
@@ -81,4 +81,4 @@ void OsMesaContext::makeCurrent() {
     throw RenderError("OSMesa could not make its context current");
 }
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

@@ -10,7 +10,7 @@
 
 #include <string>
 
-namespace image::detail {
+namespace repose::image::detail {
 
 // Every GL function the renderer calls; the prototypes only give the pointer types.
 #define REPOSE_GL_FUNCTIONS(X)                                                                                       \
@@ -59,4 +59,4 @@ class OsMesaContext {
   GlApi gl_;
 };
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

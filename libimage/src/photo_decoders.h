@@ -10,7 +10,7 @@
 
 // Decoders whose library messages become a photo's warnings and errors instead of lines on
 // stderr (photo_file.h). They throw std::runtime_error with a reason, without the file's name.
-namespace image::detail {
+namespace repose::image::detail {
 
 /// JPEG through libjpeg with an error manager of its own; EXIF orientation applied.
 Photo decodeJpeg(std::span<const unsigned char> data);
@@ -30,4 +30,4 @@ int exifOrientation(std::span<const unsigned char> app1);
 /// Turns a decoded picture upright by its EXIF orientation, as cv::imread does.
 void applyExifOrientation(cv::Mat& image, int orientation);
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

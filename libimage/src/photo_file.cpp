@@ -13,7 +13,7 @@
 
 #include "photo_decoders.h"
 
-namespace image {
+namespace repose::image {
 
 namespace {
 
@@ -118,4 +118,4 @@ bool hasPhotoExtension(const std::filesystem::path& file) {
   return false;
 }
 
-}  // namespace image
+}  // namespace repose::image

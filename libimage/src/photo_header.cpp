@@ -7,7 +7,7 @@
 
 // The size an image file declares, from the few bytes of its header that hold it, so that a
 // 20000 × 20000 picture is refused before a decoder allocates 1.2 GB for it.
-namespace image {
+namespace repose::image {
 
 namespace {
 
@@ -141,4 +141,4 @@ std::optional<cv::Size> photoHeaderSize(Bytes d) {
   return {};
 }
 
-}  // namespace image
+}  // namespace repose::image

@@ -7,7 +7,7 @@
 // OpenCV's BMP and PNM decoders throw on a file shorter than its header declares, and OpenCV
 // prints the exception to std::cerr; the sizes are plain arithmetic on the header, so the file is
 // checked first.
-namespace image::detail {
+namespace repose::image::detail {
 
 namespace {
 
@@ -80,4 +80,4 @@ std::optional<std::string> truncation(std::span<const unsigned char> d) {
   return {};
 }
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

@@ -8,7 +8,7 @@
 
 #include "photo_decoders.h"
 
-namespace image::detail {
+namespace repose::image::detail {
 
 namespace {
 
@@ -102,4 +102,4 @@ Photo decodePng(std::span<const unsigned char> data) {
   return photo;
 }
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

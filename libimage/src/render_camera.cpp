@@ -9,7 +9,7 @@
 #include <string>
 #include <tuple>
 
-namespace image::detail {
+namespace repose::image::detail {
 
 namespace {
 
@@ -112,4 +112,4 @@ Camera makeCamera(std::span<const Sphere> spheres, const RenderOptions& o) {
   return c;
 }
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

@@ -7,7 +7,7 @@
 
 // The camera of a render on the CPU: options checked, spheres moved into view space (double
 // precision before the cast to float), the projection's constants. No GL here.
-namespace image::detail {
+namespace repose::image::detail {
 
 struct ViewSphere {
   float x, y, z, r;  // view space [mm]: x right, y up, z depth from the eye (perspective) or a plane
@@ -28,4 +28,4 @@ void validate(std::span<const Sphere> spheres, const RenderOptions& options);
 /// The camera for `options`, rendering at `supersampling` times the image size per axis.
 Camera makeCamera(std::span<const Sphere> spheres, const RenderOptions& options);
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

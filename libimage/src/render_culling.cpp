@@ -5,7 +5,7 @@
 #include <limits>
 #include <vector>
 
-namespace image::detail {
+namespace repose::image::detail {
 
 void cullHiddenSpheres(Camera& c) {
   if (c.perspective || c.spheres.empty()) return;
@@ -50,4 +50,4 @@ void cullHiddenSpheres(Camera& c) {
   c.spheres = std::move(kept);
 }
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

@@ -2,7 +2,7 @@
 
 #include "render_camera.h"
 
-namespace image::detail {
+namespace repose::image::detail {
 
 /// Removes spheres that nearer ones hide entirely (orthographic cameras; perspective ones are left
 /// as they are). Exact: a sphere is dropped only if every cell of a coarse screen grid that its
@@ -11,4 +11,4 @@ namespace image::detail {
 /// Expects the spheres sorted front to back; keeps their order.
 void cullHiddenSpheres(Camera& camera);
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

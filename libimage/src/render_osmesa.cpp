@@ -13,7 +13,7 @@
 #include "render_shaders.h"
 #include "repose/image/render.h"
 
-namespace image {
+namespace repose::image {
 
 using detail::Camera;
 using detail::GlApi;
@@ -274,4 +274,4 @@ cv::Mat renderHeap(std::span<const Sphere> spheres, const RenderOptions& options
   return renderer.render(spheres, options);
 }
 
-}  // namespace image
+}  // namespace repose::image

@@ -4,7 +4,7 @@
 // and a fragment shader that intersects the pixel's ray with the sphere, discards misses and
 // writes the true depth of the hit, so overlapping spheres occlude each other exactly.
 // View space: x right, y up, z depth away from the camera [mm]. Pixel rows count from the top.
-namespace image::detail {
+namespace repose::image::detail {
 
 inline constexpr const char* kSphereVertexShader = R"(
 layout(location = 0) in vec4 sphere;   // view-space centre [mm] and radius [mm]
@@ -117,4 +117,4 @@ void main() {
 }
 )";
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace image {
+namespace repose::image {
 
 MultiViewMeasurement measureViews(HeapRenderer& renderer, std::span<const Sphere> spheres, const RenderOptions& options,
                                   std::span<const double> azimuthsDeg, const MeasureOptions& measure,
@@ -40,4 +40,4 @@ MultiViewMeasurement measureViews(HeapRenderer& renderer, std::span<const Sphere
   return out;
 }
 
-}  // namespace image
+}  // namespace repose::image

@@ -14,7 +14,7 @@
 #include "synthetic_outline.h"
 #include "synthetic_seeds.h"
 
-namespace image {
+namespace repose::image {
 
 namespace {
 
@@ -206,4 +206,4 @@ SyntheticHeap drawSyntheticHeap(const SyntheticHeapOptions& o) {
   return out;
 }
 
-}  // namespace image
+}  // namespace repose::image

@@ -5,7 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-namespace image::detail {
+namespace repose::image::detail {
 
 namespace {
 
@@ -76,4 +76,4 @@ cv::Mat ellipseCoverage(cv::Size size, const std::vector<cv::RotatedRect>& shape
   return f;
 }
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

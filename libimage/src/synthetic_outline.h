@@ -7,7 +7,7 @@
 
 // The shape of a synthetic heap (synthetic_heap.h): two straight flanks meeting above the apex
 // axis, with an optional parabolic cap and toe per side.
-namespace image::detail {
+namespace repose::image::detail {
 
 struct HeapOutline {
   double apexX = 0;             ///< the apex axis [px]
@@ -36,4 +36,4 @@ void drawOutlineCoverage(cv::Mat& cover, const HeapOutline& outline);
 /// Anti-aliased filled ellipses as coverage in [0, 1] (CV_32F).
 cv::Mat ellipseCoverage(cv::Size size, const std::vector<cv::RotatedRect>& shapes);
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

@@ -7,7 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-namespace image::detail {
+namespace repose::image::detail {
 
 namespace {
 
@@ -77,4 +77,4 @@ void drawHeapSeeds(const HeapOutline& outline, const SeedLook& look, std::mt1993
   }
 }
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

@@ -6,7 +6,7 @@
 
 #include "synthetic_outline.h"
 
-namespace image::detail {
+namespace repose::image::detail {
 
 /// How the seeds of a synthetic heap look, on the dark-heap scale (synthetic_heap.h).
 struct SeedLook {
@@ -21,4 +21,4 @@ struct SeedLook {
 /// `level` with its own gray and a lighter stripe along its length.
 void drawHeapSeeds(const HeapOutline& outline, const SeedLook& look, std::mt19937& rng, cv::Mat& cover, cv::Mat& level);
 
-}  // namespace image::detail
+}  // namespace repose::image::detail

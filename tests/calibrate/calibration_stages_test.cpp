@@ -9,6 +9,7 @@
 #include "calibration_stages.h"
 #include "csv_table.h"
 
+using namespace repose;
 using repose::cli::analyzeScreening;
 namespace {
 

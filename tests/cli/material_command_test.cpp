@@ -12,6 +12,8 @@
 #include "repose/image/synthetic_heap.h"
 #include "run_command.h"
 
+using namespace repose;
+
 namespace fs = std::filesystem;
 
 namespace {

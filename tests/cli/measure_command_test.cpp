@@ -20,6 +20,8 @@
 #include "repose/image/synthetic_heap.h"
 #include "run_command.h"
 
+using namespace repose;
+
 // `repose measure` end to end on synthetic photos written by the test.
 namespace {
 

@@ -11,6 +11,8 @@
 #include "run_command.h"
 #include "view_files.h"
 
+using namespace repose;
+
 namespace {
 
 namespace fs = std::filesystem;

@@ -9,6 +9,8 @@
 
 #include "cell_order.h"
 
+using namespace repose;
+
 namespace {
 
 // The largest key distance between a cell and any of its 26 neighbours, over the whole grid.

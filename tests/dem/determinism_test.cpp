@@ -8,6 +8,8 @@
 
 #include "repose/dem/scenarios.h"
 
+using namespace repose;
+
 namespace {
 
 // A granular gas of 600 spheres in a box, every loop parallel even for this small bed.

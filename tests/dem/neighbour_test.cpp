@@ -10,6 +10,8 @@
 #include "repose/dem/scenarios.h"
 #include "repose/dem/world.h"
 
+using namespace repose;
+
 namespace {
 
 std::set<std::pair<std::size_t, std::size_t>> bruteForcePairs(const dem::World& w) {

@@ -12,6 +12,8 @@
 #include "repose/dem/scenarios.h"
 #include "same_mass_properties.h"
 
+using namespace repose;
+
 namespace {
 
 std::string tempPath(const std::string& name) {

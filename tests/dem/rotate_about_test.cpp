@@ -7,6 +7,8 @@
 
 #include "body_drift.h"
 
+using namespace repose;
+
 namespace {
 
 template <int K>

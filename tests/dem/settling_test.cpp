@@ -7,6 +7,8 @@
 
 #include "repose/dem/scenarios.h"
 
+using namespace repose;
+
 namespace {
 
 // Kinetic + gravitational potential energy (the elastic energy stored in contacts is not counted,

@@ -8,6 +8,8 @@
 
 #include "contact/mindlin.h"
 
+using namespace repose;
+
 namespace {
 
 // A spring in the old tangent plane (normal n0) and the normal after a turn by `angle` about a

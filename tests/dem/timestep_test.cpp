@@ -5,6 +5,8 @@
 
 #include "repose/dem/timestep.h"
 
+using namespace repose;
+
 TEST_CASE("Rayleigh time step matches the formula for the paper's seed material") {
   // SH361: G 8.4 MPa, ν 0.35, ρ 461.5 kg/m³, smallest sphere r = 1 mm.
   const double expected = M_PI * 1e-3 * std::sqrt(461.5 / 8.4e6) / (0.1631 * 0.35 + 0.8766);

@@ -6,6 +6,8 @@
 
 #include "repose/dem/world.h"
 
+using namespace repose;
+
 TEST_CASE("dem world: an unstable run throws UnstableRunError with the cause, the step, the time and the step size") {
   // Body 0 passes maxSpeed in its first step of 0.1 ms.
   dem::WorldDef def;

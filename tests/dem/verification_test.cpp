@@ -6,6 +6,8 @@
 
 #include "repose/dem/verification.h"
 
+using namespace repose;
+
 namespace {
 
 void requireAll(const std::vector<dem::VerificationCheck>& checks, std::size_t expectedCount) {

@@ -17,6 +17,8 @@
 #include "repose/dem/world.h"
 #include "same_mass_properties.h"
 
+using namespace repose;
+
 namespace {
 
 std::string readFile(const std::filesystem::path& p) {

@@ -9,6 +9,8 @@
 #include "doe_test_data.h"
 #include "repose/doe/analysis.h"
 
+using namespace repose;
+
 namespace {
 
 // Log relative error −log10(|x − c|/|c|), capped at 15 (McCullough 1998).

@@ -8,6 +8,8 @@
 #include "doe_test_data.h"
 #include "repose/doe/analysis.h"
 
+using namespace repose;
+
 namespace {
 
 // A printed number holds to half a unit of its last printed digit.

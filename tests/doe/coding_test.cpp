@@ -4,6 +4,8 @@
 
 #include "repose/doe/coding.h"
 
+using namespace repose;
+
 TEST_CASE("coding maps Table 7's levels onto -1 and +1") {
   // Table 7, factor A (seed–seed static friction): low 0.2, high 0.6.
   const doe::Factor a{"A", 0.2, 0.6};

@@ -11,6 +11,8 @@
 
 #include "repose/doe/design.h"
 
+using namespace repose;
+
 namespace {
 
 nlohmann::json designCases(const std::string& file) {

@@ -5,6 +5,8 @@
 #include "repose/doe/design.h"
 #include "repose/doe/surface.h"
 
+using namespace repose;
+
 TEST_CASE("a design beyond 1,000,000 runs or 10,000,000 values is refused with its size") {
   CHECK(doe::kMaxDesignRuns == 1'000'000);
   CHECK(doe::kMaxDesignValues == 10'000'000);

@@ -8,6 +8,8 @@
 #include "doe_test_data.h"
 #include "repose/doe/design.h"
 
+using namespace repose;
+
 namespace {
 
 double columnDot(const doe::Matrix& m, std::size_t a, std::size_t b) {

@@ -9,6 +9,8 @@
 #include "repose/doe/analysis.h"
 #include "repose/doe/optimize.h"
 
+using namespace repose;
+
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

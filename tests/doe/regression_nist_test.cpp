@@ -10,6 +10,8 @@
 #include "doe_test_data.h"
 #include "repose/doe/fit.h"
 
+using namespace repose;
+
 namespace {
 
 double lre(double x, double certified) {

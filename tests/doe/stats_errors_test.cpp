@@ -8,6 +8,8 @@
 
 #include "repose/doe/stats.h"
 
+using namespace repose;
+
 namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 }

@@ -17,6 +17,8 @@
 
 #include "repose/doe/stats.h"
 
+using namespace repose;
+
 namespace {
 
 std::vector<std::vector<std::string>> readCsv(const std::string& name) {

@@ -12,6 +12,7 @@
 
 #include "repose/doe/stats.h"
 
+using namespace repose;
 using nlohmann::json;
 
 namespace {

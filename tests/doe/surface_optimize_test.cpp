@@ -9,6 +9,8 @@
 #include "repose/doe/optimize.h"
 #include "repose/doe/surface.h"
 
+using namespace repose;
+
 namespace {
 
 doe::ResponseModel table11Model(const std::string& variety) {

@@ -4,6 +4,8 @@
 
 #include "repose/doe/terms.h"
 
+using namespace repose;
+
 TEST_CASE("model terms: linear, interaction and quadratic in Design-Expert order") {
   const std::vector<std::string> f{"A", "B", "C"};
   CHECK(doe::ModelTerms::linear(f).names() == std::vector<std::string>{"Intercept", "A", "B", "C"});

@@ -13,6 +13,7 @@
 #include "heap_time_step.h"
 #include "json_config.h"
 
+using namespace repose;
 using nlohmann::json;
 using repose::cli::parseHeapConfig;
 

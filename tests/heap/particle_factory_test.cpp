@@ -10,6 +10,8 @@
 #include "heap_run.h"
 #include "particle_factory.h"
 
+using namespace repose;
+
 namespace {
 
 using Rng = std::unique_ptr<gsl_rng, decltype(&gsl_rng_free)>;

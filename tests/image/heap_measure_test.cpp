@@ -11,6 +11,8 @@
 #include "repose/image/heap_profile.h"
 #include "repose/image/synthetic_heap.h"
 
+using namespace repose;
+
 // measureHeap as a whole: options, stages, warnings and errors.
 
 TEST_CASE("measure heap: debug callback sees the eight stages of Fig. 10 in order") {

@@ -7,6 +7,8 @@
 #include "repose/image/heap_profile.h"
 #include "repose/image/synthetic_heap.h"
 
+using namespace repose;
+
 // The pipeline against synthetic photos with exactly known side angles (synthetic_heap.h).
 namespace {
 

@@ -8,6 +8,8 @@
 #include "repose/image/heap_stages.h"
 #include "repose/image/synthetic_heap.h"
 
+using namespace repose;
+
 // Each pipeline stage on small hand-made images whose answer is known.
 
 TEST_CASE("heap stage: Otsu binarisation and automatic polarity") {

@@ -6,6 +6,8 @@
 
 #include "repose/image/line_fit.h"
 
+using namespace repose;
+
 TEST_CASE("least-squares line recovers an exact slope and its angle") {
   std::vector<cv::Point2d> pts;
   const double k = -std::tan(30 * M_PI / 180);

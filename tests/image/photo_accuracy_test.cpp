@@ -10,6 +10,8 @@
 #include "repose/image/heap_stages.h"
 #include "repose/image/synthetic_heap.h"
 
+using namespace repose;
+
 // How precise one photo's angle is: the default pipeline on 24 photo-like synthetic heaps of
 // exactly known flank angles, 12 with a sharp apex and 12 with a rounded cap and toe, each with
 // seeds on its outline (three seed sizes), textures, a steel plate or none, shadow, stray seeds,

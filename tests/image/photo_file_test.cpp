@@ -17,6 +17,8 @@
 #include "repose/image/photo_file.h"
 #include "repose/image/synthetic_heap.h"
 
+using namespace repose;
+
 namespace {
 
 std::filesystem::path scratchDir() {

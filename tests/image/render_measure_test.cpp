@@ -9,6 +9,8 @@
 #include "repose/image/render.h"
 #include "repose/image/render_views.h"
 
+using namespace repose;
+
 // Rendered heaps of known angle measured by the photo pipeline with its default options, as a
 // lab photo is. The truth: spheres tangent to a cone from inside (cone_heap.h), whose outline
 // between the rounded foot and apex is the cone's generatrix to within 0.03 mm.

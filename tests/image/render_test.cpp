@@ -11,6 +11,8 @@
 #include "repose/image/line_fit.h"
 #include "repose/image/render.h"
 
+using namespace repose;
+
 namespace {
 
 // One renderer for the whole suite: context creation is the slow part.

@@ -6,6 +6,8 @@
 
 #include "repose/image/synthetic_heap.h"
 
+using namespace repose;
+
 TEST_CASE("synthetic heap: drawn area equals the exact triangle area") {
   image::SyntheticHeapOptions o;
   o.width = 640, o.height = 480;

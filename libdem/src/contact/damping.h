@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace dem::contact {
+namespace repose::dem::contact {
 
 /// β = ln e / √(ln² e + π²) (DESIGN.md; paper Eq. 6); β ≤ 0, 0 for e = 1.
 inline double dampingBeta(double restitution) {
@@ -23,4 +23,4 @@ inline double dampingCoefficientScaled(double beta, double sqrtModulus, double s
   return -2 * std::sqrt(5.0 / 6.0) * beta * sqrtModulus * scale;
 }
 
-}  // namespace dem::contact
+}  // namespace repose::dem::contact

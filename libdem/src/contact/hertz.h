@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace dem::contact {
+namespace repose::dem::contact {
 
 /// Hertz normal contact (DESIGN.md; the paper's Eq. 2 with "δn²" corrected to δn^(3/2)).
 struct HertzNormal {
@@ -15,4 +15,4 @@ inline HertzNormal hertzNormal(double eStar, double rStar, double overlap) {
   return {4.0 / 3.0 * eStar * a * overlap, 2 * eStar * a};
 }
 
-}  // namespace dem::contact
+}  // namespace repose::dem::contact

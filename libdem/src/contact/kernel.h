@@ -12,7 +12,7 @@
 #include "contact/rolling_type_c.h"
 #include "material_table.h"
 
-namespace dem::contact {
+namespace repose::dem::contact {
 
 /// Geometry and kinematics of one contact between sphere i and partner j (a sphere or a wall).
 struct Contact {
@@ -89,4 +89,4 @@ struct Result {
   return r;
 }
 
-}  // namespace dem::contact
+}  // namespace repose::dem::contact

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-namespace dem::contact {
+namespace repose::dem::contact {
 
 /// Tangential stiffness S_t = 8 G* √(R* δ) [N/m] (DESIGN.md; paper Eq. 7).
 inline double mindlinStiffness(double gStar, double rStar, double overlap) {
@@ -57,4 +57,4 @@ inline Eigen::Vector3d mindlinForce(Eigen::Vector3d& spring, const Eigen::Vector
   return f;
 }
 
-}  // namespace dem::contact
+}  // namespace repose::dem::contact

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <utility>
 
-namespace dem::contact {
+namespace repose::dem::contact {
 
 namespace {
 
@@ -44,4 +44,4 @@ Model parseModel(const ContactModelDef& def) {
   return m;
 }
 
-}  // namespace dem::contact
+}  // namespace repose::dem::contact

@@ -2,7 +2,7 @@
 
 #include "repose/dem/types.h"
 
-namespace dem::contact {
+namespace repose::dem::contact {
 
 enum class Normal { hertz };
 enum class Damping { none, restitution };
@@ -24,4 +24,4 @@ struct Model {
 /// Parses the names; throws std::invalid_argument naming the field, the bad name and the valid ones.
 Model parseModel(const ContactModelDef& def);
 
-}  // namespace dem::contact
+}  // namespace repose::dem::contact

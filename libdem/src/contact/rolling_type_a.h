@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-namespace dem::contact {
+namespace repose::dem::contact {
 
 /// EDEM rolling friction "type A" (constant directional torque), DESIGN.md / paper Eq. 11:
 /// T_i = −μr |F_n| r_i ω̂_i, with ω_i the body's own angular velocity and r_i the distance from
@@ -20,4 +20,4 @@ inline Eigen::Vector3d rollingTypeA(double mu, double normalForce, double leverA
   return (-magnitude * invRate) * omega;
 }
 
-}  // namespace dem::contact
+}  // namespace repose::dem::contact

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-namespace dem::contact {
+namespace repose::dem::contact {
 
 /// Elastic-plastic spring-dashpot rolling resistance, Ai et al. (2011) model C (their §2.4):
 /// spring k_r = 2.25 S_n μr² R_r² with R_r = R*; incremental spring torque
@@ -31,4 +31,4 @@ inline Eigen::Vector3d rollingTypeC(Eigen::Vector3d& spring, const Eigen::Vector
   return spring - dampingRatio * 2 * std::sqrt(inertiaRolling * kr) * omegaRolling;
 }
 
-}  // namespace dem::contact
+}  // namespace repose::dem::contact

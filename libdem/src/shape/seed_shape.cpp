@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace dem {
+namespace repose::dem {
 
 namespace {
 
@@ -72,4 +72,4 @@ double seedVolumeEq1(double length, double width, double thickness) {
   return std::numbers::pi * width * thickness * length * length / (12 * length - 6 * std::sqrt(width * thickness));
 }
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace dem {
+namespace repose::dem {
 
 namespace {
 
@@ -252,4 +252,4 @@ ClumpMeasures measureClump(const ClumpShape& shape, double voxelSize) {
   return m;
 }
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -8,7 +8,7 @@
 
 #include <Eigen/Geometry>
 
-namespace dem {
+namespace repose::dem {
 
 namespace {
 
@@ -93,4 +93,4 @@ TriangleMesh extractSurface(const VoxelGrid& grid) {
   return builder.take();
 }
 
-}  // namespace dem
+}  // namespace repose::dem

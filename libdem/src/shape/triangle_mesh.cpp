@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-namespace dem {
+namespace repose::dem {
 
 int countOpenEdges(const TriangleMesh& mesh) {
   std::map<std::pair<int, int>, int> uses;
@@ -51,4 +51,4 @@ void meshBounds(const TriangleMesh& mesh, Eigen::Vector3d& lower, Eigen::Vector3
   }
 }
 
-}  // namespace dem
+}  // namespace repose::dem

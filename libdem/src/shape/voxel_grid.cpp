@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace dem {
+namespace repose::dem {
 
 std::size_t VoxelGrid::insideCount() const {
   return static_cast<std::size_t>(std::count(inside.begin(), inside.end(), 1));
@@ -187,4 +187,4 @@ std::vector<double> signedDistance(const VoxelGrid& grid) {
   return d;
 }
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -2,7 +2,7 @@
 
 #include "repose/dem/verification.h"
 
-namespace dem {
+namespace repose::dem {
 
 VerificationCheck makeCheck(std::string name, std::string quantity, double measured, double expected,
                             double tolerance) {
@@ -21,4 +21,4 @@ std::vector<VerificationCheck> runVerification() {
   return all;
 }
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -6,7 +6,7 @@
 #include "repose/dem/verification.h"
 #include "repose/dem/world.h"
 
-namespace dem::verification {
+namespace repose::dem::verification {
 
 /// Hertz theory of an elastic normal impact (Johnson 1985, §11.1).
 struct HertzImpact {
@@ -57,4 +57,4 @@ ImpactRecord recordImpact(World& world, Overlap overlap) {
   return r;
 }
 
-}  // namespace dem::verification
+}  // namespace repose::dem::verification

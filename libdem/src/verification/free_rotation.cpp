@@ -4,7 +4,7 @@
 
 #include "verification/common.h"
 
-namespace dem {
+namespace repose::dem {
 
 std::vector<VerificationCheck> verifyFreeClumpRotation() {
   WorldDef def;
@@ -30,4 +30,4 @@ std::vector<VerificationCheck> verifyFreeClumpRotation() {
           makeCheck(name, "max relative angular momentum drift", maxMomentumDrift, 0.0, 1e-6)};
 }
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -4,7 +4,7 @@
 #include "repose/dem/mass_properties.h"
 #include "verification/common.h"
 
-namespace dem {
+namespace repose::dem {
 
 std::vector<VerificationCheck> verifyMassProperties() {
   std::vector<VerificationCheck> out;
@@ -46,4 +46,4 @@ std::vector<VerificationCheck> verifyMassProperties() {
   return out;
 }
 
-}  // namespace dem
+}  // namespace repose::dem

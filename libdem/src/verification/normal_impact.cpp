@@ -5,7 +5,7 @@
 
 #include "verification/common.h"
 
-namespace dem {
+namespace repose::dem {
 
 namespace {
 
@@ -77,4 +77,4 @@ std::vector<VerificationCheck> verifySpherePlaneImpact() {
   return out;
 }
 
-}  // namespace dem
+}  // namespace repose::dem

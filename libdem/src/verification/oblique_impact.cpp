@@ -9,7 +9,7 @@
 
 #include "verification/common.h"
 
-namespace dem {
+namespace repose::dem {
 
 std::vector<VerificationCheck> verifyObliqueImpact() {
   const MaterialDef alumina = verification::fromYoung(3.8e11, 0.23, 4000);
@@ -45,4 +45,4 @@ std::vector<VerificationCheck> verifyObliqueImpact() {
   return out;
 }
 
-}  // namespace dem
+}  // namespace repose::dem

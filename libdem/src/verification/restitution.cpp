@@ -4,7 +4,7 @@
 
 #include "verification/common.h"
 
-namespace dem {
+namespace repose::dem {
 
 std::vector<VerificationCheck> verifyRestitution() {
   // The paper's seed material (G 8.4 MPa, ν 0.35, ρ 461.5 kg/m³), r = 3 mm, on a steel plane at 1 m/s.
@@ -34,4 +34,4 @@ std::vector<VerificationCheck> verifyRestitution() {
   return out;
 }
 
-}  // namespace dem
+}  // namespace repose::dem

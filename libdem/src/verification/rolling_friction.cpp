@@ -6,7 +6,7 @@
 
 #include "verification/common.h"
 
-namespace dem {
+namespace repose::dem {
 
 std::vector<VerificationCheck> verifyRollingFriction() {
   const MaterialDef seed{8.4e6, 0.35, 461.5};
@@ -49,4 +49,4 @@ std::vector<VerificationCheck> verifyRollingFriction() {
   return out;
 }
 
-}  // namespace dem
+}  // namespace repose::dem

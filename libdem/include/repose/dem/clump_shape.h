@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-namespace dem {
+namespace repose::dem {
 
 /// The geometry of a rigid multi-sphere particle in its own frame [m]: overlapping spheres,
 /// centres and radii. It is what a seed-shape filler produces and what a clump template is
@@ -17,4 +17,4 @@ struct ClumpShape {
 /// `shape` enlarged about its frame's origin by `factor`: every centre and radius times it.
 ClumpShape scaledClumpShape(const ClumpShape& shape, double factor);
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -4,7 +4,7 @@
 
 #include "repose/dem/clump_shape.h"
 
-namespace dem {
+namespace repose::dem {
 
 /// Rigid-body properties of the union of a clump's spheres.
 struct MassProperties {
@@ -30,4 +30,4 @@ MassProperties computeMassProperties(const ClumpShape& shape, double density, in
 /// enlarged shape samples it on a grid enlarged alike, so the two agree to rounding.
 MassProperties scaledMassProperties(const MassProperties& properties, double factor);
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -5,7 +5,7 @@
 
 #include "repose/dem/world.h"
 
-namespace dem {
+namespace repose::dem {
 
 /// Writes one row per sphere with the header `x,y,z,radius,vx,vy,vz,clump` (SI: m, m/s; clump
 /// is the body index). Written atomically (temporary file + rename); throws naming the file.
@@ -26,4 +26,4 @@ class VtkSeries {
   std::vector<double> times_;
 };
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -6,7 +6,7 @@
 #include "repose/dem/world.h"
 
 // Ready-made worlds shared by the tests and the benchmarks.
-namespace dem {
+namespace repose::dem {
 
 /// A seed-like clump of `spheres` spheres: two rows (one if odd) along x, radii tapering from
 /// `radius` in the middle to 0.8 × radius at the ends, centres 0.8 × radius apart along a row,
@@ -32,4 +32,4 @@ struct BedDef {
 /// Builds the bed; the box is the lattice's footprint, twice its height.
 World makeBoxBed(const BedDef& def);
 
-}  // namespace dem
+}  // namespace repose::dem

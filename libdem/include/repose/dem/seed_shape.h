@@ -2,7 +2,7 @@
 
 #include <Eigen/Core>
 
-namespace dem {
+namespace repose::dem {
 
 /// A parametric sunflower-seed solid: flat, tapered to a tip, highest along its centre line.
 /// Frame: x along the length (blunt end at x = -L/2, tip at x = +L/2), y across the width,
@@ -42,4 +42,4 @@ double seedVolume(const SeedShapeDef& def);
 /// The paper's Eq. 1 (Wang et al. 2022, after Gupta & Das 1997): V = π W T L² / (12 L − 6 √(W T)) [m³].
 double seedVolumeEq1(double length, double width, double thickness);
 
-}  // namespace dem
+}  // namespace repose::dem

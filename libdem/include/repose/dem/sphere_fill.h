@@ -5,7 +5,7 @@
 #include "repose/dem/clump_shape.h"
 #include "repose/dem/voxel_grid.h"
 
-namespace dem {
+namespace repose::dem {
 
 /// How a voxelised solid is filled with spheres (docs/SHAPE.md, "Fill algorithm").
 struct SphereFillOptions {
@@ -48,4 +48,4 @@ struct ClumpMeasures {
 /// Throws std::invalid_argument for an empty shape or mismatched centres/radii.
 ClumpMeasures measureClump(const ClumpShape& shape, double voxelSize);
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -1,6 +1,6 @@
 #pragma once
 
-namespace dem {
+namespace repose::dem {
 
 /// Rayleigh wave time step [s] of the smallest sphere:
 /// t_R = π R √(ρ / G) / (0.1631 ν + 0.8766).
@@ -8,4 +8,4 @@ namespace dem {
 /// Throws std::invalid_argument naming the first out-of-range argument.
 double rayleighTimeStep(double radius, double density, double shearModulus, double poisson);
 
-}  // namespace dem
+}  // namespace repose::dem

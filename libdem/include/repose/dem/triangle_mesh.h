@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-namespace dem {
+namespace repose::dem {
 
 /// A plain triangle surface mesh [m]: shared vertices and index triples. File formats are read
 /// outside libdem (tools/mesh_loader.h); here the mesh is only geometry.
@@ -28,4 +28,4 @@ double meshVolume(const TriangleMesh& mesh);
 /// Axis-aligned bounds of the vertices [m].
 void meshBounds(const TriangleMesh& mesh, Eigen::Vector3d& lower, Eigen::Vector3d& upper);
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 
 // Definition structs of the DEM world: plain aggregates with defaults, SI units throughout.
-namespace dem {
+namespace repose::dem {
 
 using MaterialId = std::uint32_t;
 using ClumpTypeId = std::uint32_t;
@@ -126,4 +126,4 @@ struct Profile {
   double total() const { return integrate + neighbours + contacts + gather; }
 };
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -6,7 +6,7 @@
 // Verification cases of the solver against analytic results (Chung & Ooi 2011 style), shared by
 // the tests (tests/dem/verification_test.cpp) and `repose verify`. Each case builds its own
 // small World, runs it and compares what it measured with theory.
-namespace dem {
+namespace repose::dem {
 
 /// One measured-vs-expected comparison.
 struct VerificationCheck {
@@ -42,4 +42,4 @@ std::vector<VerificationCheck> verifyMassProperties();
 /// All of the above, in this order.
 std::vector<VerificationCheck> runVerification();
 
-}  // namespace dem
+}  // namespace repose::dem

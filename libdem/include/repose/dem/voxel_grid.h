@@ -9,7 +9,7 @@
 #include "repose/dem/seed_shape.h"
 #include "repose/dem/triangle_mesh.h"
 
-namespace dem {
+namespace repose::dem {
 
 /// A solid sampled on a regular grid: voxel (i, j, k) has centre origin + h·(i, j, k) and is
 /// inside when its centre is. The grid always has a margin of outside voxels around the solid.
@@ -48,4 +48,4 @@ std::vector<double> distanceToOppositeKind(const VoxelGrid& grid);
 /// opposite kind less half a voxel (the surface lies between the two centres).
 std::vector<double> signedDistance(const VoxelGrid& grid);
 
-}  // namespace dem
+}  // namespace repose::dem

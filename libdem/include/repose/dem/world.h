@@ -16,7 +16,7 @@
 #include "repose/dem/mass_properties.h"
 #include "repose/dem/types.h"
 
-namespace dem {
+namespace repose::dem {
 
 /// A restart file written by a build whose restart format differs from this one's: nothing is
 /// wrong with the file, but this build cannot resume from it.
@@ -159,4 +159,4 @@ class World {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace dem
+}  // namespace repose::dem

@@ -9,7 +9,7 @@
 #include "repose/doe/fit.h"
 #include "repose/doe/terms.h"
 
-namespace doe {
+namespace repose::doe {
 
 /// One row of a coefficient table. Values that do not exist (a saturated fit's SE, the
 /// intercept's VIF) are NaN.
@@ -124,4 +124,4 @@ Eigen::MatrixXd codedToActual(const ModelTerms& codedTerms, const std::vector<Fa
 Eigen::MatrixXd actualToCoded(const ModelTerms& actualTerms, const std::vector<Factor>& factors,
                               ModelTerms& codedTerms);
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-namespace doe {
+namespace repose::doe {
 
 /// One design factor with its actual-unit range; coded x = (value − centre) / half-width,
 /// so low ↦ −1 and high ↦ +1 (R rsm's coded.data convention).
@@ -28,4 +28,4 @@ using Matrix = std::vector<std::vector<double>>;
 Matrix encode(const Matrix& actual, const std::vector<Factor>& factors);
 Matrix decode(const Matrix& coded, const std::vector<Factor>& factors);
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -9,7 +9,7 @@
 
 // Experimental designs in coded units (−1 low, 0 centre, +1 high), one row per run in standard
 // order, one column per factor. decode() turns them into actual settings.
-namespace doe {
+namespace repose::doe {
 
 /// The most runs, and the most values (runs × factors), that a design function below makes: a
 /// larger request throws DesignTooLarge before anything is allocated.
@@ -87,4 +87,4 @@ std::vector<std::size_t> randomRunOrder(std::size_t runs, std::uint64_t seed);
 /// steepest-ascent Table 10 from user step sizes.
 Matrix stepPath(const std::vector<double>& start, const std::vector<double>& step, std::size_t steps);
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -8,7 +8,7 @@
 
 #include "repose/doe/terms.h"
 
-namespace doe {
+namespace repose::doe {
 
 /// Thrown when the runs cannot separate the model terms (a rank-deficient model matrix).
 /// The message names each inestimable term and the terms it is aliased with.
@@ -59,4 +59,4 @@ Fit fitLeastSquares(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Mo
 Fit fitLeastSquares(const ModelTerms& terms, const Matrix& x, const std::vector<double>& y,
                     const FitOptions& options = {});
 
-}  // namespace doe
+}  // namespace repose::doe

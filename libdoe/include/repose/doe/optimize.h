@@ -10,7 +10,7 @@
 #include "repose/doe/coding.h"
 #include "repose/doe/terms.h"
 
-namespace doe {
+namespace repose::doe {
 
 /// A fitted response to optimise: the coding, the terms and the coded coefficients. This is
 /// what `repose analyze --save-model` writes and `repose optimize` reads.
@@ -95,4 +95,4 @@ std::vector<DesirabilitySolution> maximizeDesirability(const std::vector<Respons
                                                        const std::vector<Range>& bounds,
                                                        const DesirabilityOptions& options = {});
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -8,7 +8,7 @@
 
 #include "repose/doe/stats_describe.h"
 
-namespace doe {
+namespace repose::doe {
 
 struct TukeyFenceOptions {
   QuantileType quantileType = QuantileType::R7;  ///< how the quartiles are computed
@@ -55,4 +55,4 @@ struct MahalanobisOutliers {
 /// std::invalid_argument otherwise.
 MahalanobisOutliers mahalanobisOutliers(const Eigen::MatrixXd& rows, const MahalanobisOptions& options = {});
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <span>
 
-namespace doe {
+namespace repose::doe {
 
 /// Size, mean and variance of one sample: all that the F- and t-tests need, so that tests can be
 /// run from published summary statistics (the paper's Tables 15 and 16).
@@ -55,4 +55,4 @@ struct Description {
 /// Throws std::invalid_argument for an empty sample or a non-finite value.
 Description describe(std::span<const double> x, QuantileType quantileType = QuantileType::R7);
 
-}  // namespace doe
+}  // namespace repose::doe

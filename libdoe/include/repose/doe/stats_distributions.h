@@ -3,7 +3,7 @@
 // Distribution functions used by the statistical tests, on GSL (kept out of this header).
 // Names say the distribution and the tail: `Cdf` = P(X <= x), `Survival` = P(X > x),
 // `Quantile` = the x with P(X <= x) = p. Arguments out of range throw std::invalid_argument.
-namespace doe {
+namespace repose::doe {
 
 /// Normal distribution with the given mean and standard deviation (> 0).
 double normalCdf(double x, double mean = 0, double sd = 1);
@@ -28,4 +28,4 @@ double chiSquareQuantile(double p, double df);
 /// Beta(a, b) quantile, a, b > 0.
 double betaQuantile(double p, double a, double b);
 
-}  // namespace doe
+}  // namespace repose::doe

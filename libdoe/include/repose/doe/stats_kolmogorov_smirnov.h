@@ -6,7 +6,7 @@
 
 // Kolmogorov–Smirnov tests as R's ks.test (R 4.2): one sample against a fully specified
 // continuous distribution, and two samples against each other.
-namespace doe {
+namespace repose::doe {
 
 /// Which difference the test looks for. For one sample: TwoSided D = sup |F_n − F|, Greater
 /// D⁺ = sup (F_n − F), Less D⁻ = sup (F − F_n). For two samples F_x − F_y in place of F_n − F.
@@ -42,4 +42,4 @@ KolmogorovSmirnov ksOneSampleNormal(std::span<const double> x, double mean, doub
 /// limit at sqrt(n_x n_y / (n_x + n_y)) D, or exp(−2 n D²) one-sided.
 KolmogorovSmirnov ksTwoSample(std::span<const double> x, std::span<const double> y, const KsOptions& options = {});
 
-}  // namespace doe
+}  // namespace repose::doe

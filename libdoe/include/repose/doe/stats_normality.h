@@ -5,7 +5,7 @@
 
 // Tests of normality with estimated mean and standard deviation. Each throws
 // std::invalid_argument for too few values, a NaN or infinite value, or constant data.
-namespace doe {
+namespace repose::doe {
 
 /// Shapiro–Wilk W and its p-value by Royston's approximation (Royston 1992, 1995: algorithm AS R94),
 /// as R's shapiro.test. Needs 3 <= n <= 5000; p is exact for n = 3.
@@ -37,4 +37,4 @@ struct AndersonDarling {
 };
 AndersonDarling andersonDarling(std::span<const double> x);
 
-}  // namespace doe
+}  // namespace repose::doe

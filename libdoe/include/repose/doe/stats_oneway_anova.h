@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace doe {
+namespace repose::doe {
 
 /// One-way analysis of variance of k groups (fixed effects): between- and within-group sums of
 /// squares from centred two-pass sums, F = MS_between / MS_within with (k − 1, N − k) df.
@@ -36,4 +36,4 @@ OneWayAnova oneWayAnova(const std::vector<std::vector<double>>& groups, const st
 /// From values and a parallel list of group labels (as a CSV's value and group columns).
 OneWayAnova oneWayAnova(std::span<const double> values, const std::vector<std::string>& groupOfValue);
 
-}  // namespace doe
+}  // namespace repose::doe

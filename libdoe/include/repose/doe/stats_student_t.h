@@ -5,7 +5,7 @@
 
 #include "repose/doe/stats_describe.h"
 
-namespace doe {
+namespace repose::doe {
 
 struct TTestOptions {
   double mu = 0;             ///< hypothesised mean (one sample) or mean difference (two samples)
@@ -51,4 +51,4 @@ TTest oneSampleTTest(std::span<const double> x, const TTestOptions& options = {}
 /// Paired test: the one-sample test on x_i − y_i; x and y must have the same length (>= 2).
 TTest pairedTTest(std::span<const double> x, std::span<const double> y, const TTestOptions& options = {});
 
-}  // namespace doe
+}  // namespace repose::doe

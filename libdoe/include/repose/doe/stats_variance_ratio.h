@@ -5,7 +5,7 @@
 
 #include "repose/doe/stats_describe.h"
 
-namespace doe {
+namespace repose::doe {
 
 struct VarianceFTestOptions {
   double ratio = 1;          ///< hypothesised ratio of the variances σx²/σy², > 0
@@ -43,4 +43,4 @@ VarianceFTest varianceFTest(const SampleSummary& x, const SampleSummary& y, cons
 VarianceFTest varianceFTest(std::span<const double> x, std::span<const double> y,
                             const VarianceFTestOptions& options = {});
 
-}  // namespace doe
+}  // namespace repose::doe

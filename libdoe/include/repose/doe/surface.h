@@ -7,7 +7,7 @@
 #include "repose/doe/coding.h"
 #include "repose/doe/terms.h"
 
-namespace doe {
+namespace repose::doe {
 
 /// A model of order <= 2 written as y = b0 + xᵀb + xᵀBx, B symmetric (R rsm's (b, B)).
 struct QuadraticForm {
@@ -37,4 +37,4 @@ CanonicalAnalysis canonicalAnalysis(const QuadraticForm& q);
 /// `step` is the coded distance between points along the path, > 0.
 Matrix steepestAscent(const QuadraticForm& q, double step, std::size_t steps, bool descent = false);
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -7,7 +7,7 @@
 
 #include "repose/doe/coding.h"
 
-namespace doe {
+namespace repose::doe {
 
 /// One model term: a monomial in the factors, e.g. A·B or A². The intercept is the term whose
 /// powers are all zero.
@@ -56,4 +56,4 @@ struct ModelTerms {
 /// The model matrix: one row per run, one column per term. `x` holds one value per factor per run.
 Eigen::MatrixXd modelMatrix(const ModelTerms& terms, const Matrix& x);
 
-}  // namespace doe
+}  // namespace repose::doe

@@ -6,7 +6,7 @@
 
 // Spheres whose envelope is an exact cone of known base angle: the ground truth for the
 // renderer and the measurement of rendered heaps (tests, benchmarks, docs/RENDER.md).
-namespace image {
+namespace repose::image {
 
 /// A heap of two half-cones sharing a vertical axis at x = y = 0 and an apex at `heightM`:
 /// the half x < 0 has base angle leftAngleDeg, the half x ≥ 0 rightAngleDeg (equal angles give
@@ -28,4 +28,4 @@ struct ConeHeap {
 /// z = height − |u| · tan θ to within the scallop depth. Throws std::invalid_argument for bad fields.
 std::vector<Sphere> coneHeapSpheres(const ConeHeap& heap);
 
-}  // namespace image
+}  // namespace repose::image

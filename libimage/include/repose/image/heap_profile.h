@@ -14,7 +14,7 @@
 // (eq. 16). The same function measures lab photos and rendered simulations. Each stage is its own
 // function (heap_stages.h); measureHeap runs them in order and can hand every intermediate image to
 // a callback. Image coordinates throughout: x to the right, y down, pixel (i, j) centred at (i, j).
-namespace image {
+namespace repose::image {
 
 /// How the grayscale image is split into heap and background.
 enum class ThresholdMethod {
@@ -143,4 +143,4 @@ ThresholdMethod parseThresholdMethod(const std::string& name);
 Polarity parsePolarity(const std::string& name);
 FitMethod parseFitMethod(const std::string& name);
 
-}  // namespace image
+}  // namespace repose::image

@@ -11,7 +11,7 @@
 // The stages of measureHeap, each usable (and tested) on its own. Masks are CV_8UC1, 255 = set.
 // Results go to output arguments, OpenCV style, so that measureHeap can reuse its buffers from
 // one photo to the next (fresh 12-MP buffers cost more in page faults than the work itself).
-namespace image {
+namespace repose::image {
 
 /// An 8-bit single-channel image from 8-bit gray, BGR or BGRA (a gray input is shared, not
 /// copied). Throws for other types or an empty image.
@@ -74,4 +74,4 @@ std::vector<cv::Point2d> insideImage(const std::vector<cv::Point2d>& boundary, i
 /// A straight line through one side's boundary points; its angle by eq. 16.
 SideFit fitSide(std::span<const cv::Point2d> points, FitMethod method);
 
-}  // namespace image
+}  // namespace repose::image

@@ -4,7 +4,7 @@
 
 #include <opencv2/core/types.hpp>
 
-namespace image {
+namespace repose::image {
 
 /// Ordinary least-squares line y = slope · x + intercept through boundary points (pixels).
 struct LineFit {
@@ -39,4 +39,4 @@ LineFit fitHuber(std::span<const cv::Point2d> points);
 /// Repose angle [deg] of a boundary line: atan|k| · 180/π.
 double reposeAngleDeg(double slope);
 
-}  // namespace image
+}  // namespace repose::image

@@ -9,7 +9,7 @@
 
 #include <opencv2/core/mat.hpp>
 
-namespace image {
+namespace repose::image {
 
 /// The most pixels a photo may have: 100 MP, eight times a 12-MP phone photo and as much as the
 /// largest medium-format cameras give. Decoding one takes 300 MB as 8-bit BGR, and the pipeline
@@ -45,4 +45,4 @@ std::optional<cv::Size> photoHeaderSize(std::span<const unsigned char> data);
 /// True for the file name extensions readPhoto is meant for (case-insensitive).
 bool hasPhotoExtension(const std::filesystem::path& file);
 
-}  // namespace image
+}  // namespace repose::image

@@ -11,7 +11,7 @@
 // Off-screen rendering of a simulated heap (OSMesa, no display) into a photo-like side view
 // that the heap-profile pipeline measures exactly like a lab photo. docs/RENDER.md has the
 // camera frame, the equations and the validation.
-namespace image {
+namespace repose::image {
 
 /// One sphere of a simulated heap in the DEM frame: SI metres, +z up (gravity −z).
 struct Sphere {
@@ -113,4 +113,4 @@ class HeapRenderer {
 /// One render with a renderer of its own (for a single view; reuse a HeapRenderer for several).
 cv::Mat renderHeap(std::span<const Sphere> spheres, const RenderOptions& options);
 
-}  // namespace image
+}  // namespace repose::image

@@ -12,7 +12,7 @@
 // A simulated heap rendered from several azimuths, each view measured by the photo pipeline
 // with the same options as a lab photo, and the views averaged (issue 7; result.json's
 // `image: {views: [...], mean_deg}`).
-namespace image {
+namespace repose::image {
 
 /// The default azimuths [deg]: four views 45° apart cover the heap's outline every 45°
 /// (a view at φ and one at φ + 180° see the same silhouette, mirrored).
@@ -44,4 +44,4 @@ MultiViewMeasurement measureViews(HeapRenderer& renderer, std::span<const Sphere
                                   std::span<const double> azimuthsDeg, const MeasureOptions& measure = {},
                                   const ViewCallback& onView = {});
 
-}  // namespace image
+}  // namespace repose::image

@@ -9,7 +9,7 @@
 // toe, drawn with exact area coverage (analytic in x, 16 sub-rows in y), then optional seeds on the
 // outline and inside the heap, plate band (plain or steel), holes, stray seeds, shadow, texture,
 // lighting gradient, blur, noise and a JPEG round trip.
-namespace image {
+namespace repose::image {
 
 struct SyntheticHeapOptions {
   /// Image width and height [px], ≥ 64 × 48.
@@ -95,4 +95,4 @@ struct SyntheticHeap {
 /// Draws a heap. Throws std::invalid_argument for options out of range or a heap that cannot fit.
 SyntheticHeap drawSyntheticHeap(const SyntheticHeapOptions& options);
 
-}  // namespace image
+}  // namespace repose::image
