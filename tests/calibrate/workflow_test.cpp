@@ -168,3 +168,16 @@ TEST_CASE("calibrate workflow: the image angle is the default response, the geom
   CHECK(md.find("| geometric angle [deg] |") != std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("calibrate workflow: the target photos' scale is the camera's unless the simulation sets one") {
+  const auto dir = freshDir("scale");
+  auto j = workflowConfig();
+  j["target"]["px_per_mm"] = 5.5;
+  CHECK(load(dir, j).simulation["camera"]["px_per_mm"] == 5.5);
+  j["simulation"]["camera"] = {{"px_per_mm", 3}};
+  CHECK(load(dir, j).simulation["camera"]["px_per_mm"] == 3);
+  j["target"]["px_per_mm"] = -1;
+  CHECK_THROWS_WITH_AS(load(dir, j), doctest::Contains("/target/px_per_mm: must be the photos' scale"),
+                       std::runtime_error);
+  fs::remove_all(dir);
+}

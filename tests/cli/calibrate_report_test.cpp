@@ -59,7 +59,7 @@ json photoCalibration(const json& photos) {
                    "measure": {"azimuth_slices": 1},
                    "stages": {"settle": {"min_time_s": 0.02, "max_time_s": 0.15},
                               "heap_settle": {"min_time_s": 0.02, "max_time_s": 0.2}},
-                   "output": {"render": false, "views_deg": [0, 90]}, "solver": {"threads": 1}},
+                   "output": {"render": false}, "camera": {"azimuths_deg": [0, 90]}, "solver": {"threads": 1}},
     "factors": [{"name": "A", "key": "/seed_seed/static_friction", "low": 0.3, "high": 0.5}],
     "screening": {"skip": true, "significant": ["A"]},
     "surface": {"skip": true, "ranges": {"A": [0.3, 0.5]}},

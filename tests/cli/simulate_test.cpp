@@ -27,7 +27,7 @@ fs::path tinyConfig(const fs::path& dir, const json& extra = json::object()) {
             {"stages",
              {{"settle", {{"ke_per_particle_j", 1e-8}, {"min_time_s", 0.02}, {"max_time_s", 0.4}}},
               {"heap_settle", {{"ke_per_particle_j", 1e-8}, {"min_time_s", 0.05}, {"max_time_s", 0.6}}}}},
-            {"output", {{"views_deg", {0}}, {"px_per_mm", 2}}}};
+            {"camera", {{"azimuths_deg", {0}}, {"px_per_mm", 2}}}};
   c.merge_patch(extra);
   const auto file = dir / "tiny.json";
   std::ofstream(file) << c.dump(2);
@@ -436,9 +436,9 @@ TEST_CASE("simulate: running out of memory says what ran out and leaves no empty
   fs::remove_all(dir);
 }
 
-TEST_CASE("simulate: --resume on a folder without a run says it starts afresh, a render of no views warns") {
+TEST_CASE("simulate: --resume on a folder without a run says it starts afresh") {
   const auto dir = scratch("fresh");
-  const auto cfg = tinyConfig(dir, {{"output", {{"views_deg", json::array()}}}});
+  const auto cfg = tinyConfig(dir, {{"output", {{"render", false}}}});
   const auto r =
       runRepose("simulate '" + cfg.string() + "' --out '" + (dir / "out").string() + "' --threads 1 --resume --json");
   REQUIRE_MESSAGE(r.exitCode == 0, r.err);
@@ -447,6 +447,5 @@ TEST_CASE("simulate: --resume on a folder without a run says it starts afresh, a
   const json res = json::parse(r.out);
   CHECK(res["complete"] == true);
   CHECK_FALSE(res.contains("image"));
-  CHECK(res["warnings"].dump().find("/output/render is true but /output/views_deg is empty") != std::string::npos);
   fs::remove_all(dir);
 }

@@ -43,7 +43,9 @@ TEST_CASE("heap config: an empty config gives the paper's SH361 defaults") {
   CHECK(c.liftSpeedMmS == 500);
   CHECK(c.timeStepFraction == 0.2);
   CHECK(c.volumeMeanMm3 == 299.55);
-  CHECK(c.viewsDeg == std::vector<double>{0, 45, 90, 135});
+  CHECK(c.camera.azimuthsDeg == std::vector<double>{0, 22.5, 45, 67.5, 90, 112.5, 135, 157.5});
+  CHECK(c.camera.projection == image::Projection::orthographic);
+  CHECK(c.camera.pxPerMm == 8);
   CHECK_FALSE(c.seedTemplateFile.has_value());
 }
 
@@ -102,13 +104,13 @@ TEST_CASE("heap config: null is a named error unless the key's default is null")
                        "cfg.json: /output/render must be true or false, got null", std::runtime_error);
   CHECK_THROWS_WITH_AS(parse(json{{"output", nullptr}}, {"output.render=false"}),
                        "cfg.json: /output must be an object, got null", std::runtime_error);
-  CHECK_THROWS_WITH_AS(parse(json{{"output", {{"views_deg", nullptr}}}}),
-                       "cfg.json: /output/views_deg must be an array, got null", std::runtime_error);
+  CHECK_THROWS_WITH_AS(parse(json{{"camera", {{"views", nullptr}}}}),
+                       "cfg.json: /camera/views must be a number, got null", std::runtime_error);
   CHECK_THROWS_WITH_AS(parse(json::object(), {"fill.count=null"}),
                        "--set fill.count: /fill/count must be a number, got null", repose::cli::OverrideError);
   // A value of the wrong kind inside an array is named too.
-  CHECK_THROWS_WITH_AS(parse(json{{"output", {{"views_deg", {0, "x"}}}}}),
-                       "cfg.json: /output/views_deg/1 = \"x\": must be a number", std::runtime_error);
+  CHECK_THROWS_WITH_AS(parse(json{{"camera", {{"azimuths_deg", {0, "x"}}}}}),
+                       "cfg.json: /camera/azimuths_deg/1 = \"x\": must be a number", std::runtime_error);
   // Where the default is null, null is the default's meaning.
   const auto c = parse(json{{"name", nullptr},
                             {"fill", {{"height_mm", nullptr}}},

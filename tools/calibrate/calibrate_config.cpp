@@ -22,7 +22,7 @@ const json& calibrateDefaults() {
   static const json d = json::parse(R"({
     "simulation": null,
     "set": [],
-    "target": {"mean_deg": null, "sd_deg": 0, "n": 0, "values": [], "photos": null, "note": ""},
+    "target": {"mean_deg": null, "sd_deg": 0, "n": 0, "values": [], "photos": null, "px_per_mm": null, "note": ""},
     "response": "image",
     "factors": null,
     "seed_key": "/fill/random_seed",
@@ -94,6 +94,15 @@ CalibrateConfig loadCalibrateConfig(const fs::path& file) {
   }
   if (sim.contains("seed") && sim["seed"].contains("template_file") && sim["seed"]["template_file"].is_string())
     sim["seed"]["template_file"] = fs::absolute(simDir / sim["seed"]["template_file"].get<std::string>()).string();
+  // The lab photos' scale is the camera's, unless the simulation sets its own: a simulated seed
+  // then covers as many pixels as a photographed one.
+  const json& scale = j["target"]["px_per_mm"];
+  if (!scale.is_null()) {
+    if (!scale.is_number() || !(scale.get<double>() > 0))
+      bad(file, "/target/px_per_mm", "must be the photos' scale in px/mm (> 0) or null");
+    if (!sim.contains("camera") || (sim["camera"].is_object() && !sim["camera"].contains("px_per_mm")))
+      sim["camera"]["px_per_mm"] = scale;
+  }
   c.simulation = parseHeapConfig(sim, origin, simDir, j["set"].get<std::vector<std::string>>()).json;
 
   const json& t = j["target"];

@@ -31,8 +31,11 @@ constexpr const char* kDefaults = R"json({
     "heap_settle": {"ke_per_particle_j": 1e-9, "min_time_s": 0.2, "max_time_s": 5.0}
   },
   "measure": {"window_low": 0.15, "window_high": 0.8, "azimuth_slices": 8},
-  "output": {"vtk_series": false, "vtk_interval_s": 0.02, "render": true, "views_deg": [0, 45, 90, 135],
-             "px_per_mm": 8}
+  "output": {"vtk_series": false, "vtk_interval_s": 0.02, "render": true},
+  "camera": {"projection": "orthographic", "distance_mm": 1000, "height_mm": 0, "px_per_mm": 8,
+             "width_px": null, "height_px": null, "views": 8, "azimuths_deg": null,
+             "background_rgb": [235, 235, 235], "plate_rgb": [140, 140, 140], "seed_rgb": [40, 40, 40],
+             "shading": 0.25}
 })json";
 
 // Read in the config's order (density first), so that the first bad value is the one named.
@@ -85,8 +88,26 @@ double cylinderCapacity(const HeapConfig& c) {
   return kMaxPackingFraction * std::numbers::pi * radius * radius * c.cylinderHeightMm / c.volumeMeanMm3;
 }
 
+namespace {
+
+// What the fill puts on the plate bounds the heap from below before it is simulated: its bulk
+// volume (the seeds at a loose random packing of 0.6, or the cylinder's volume up to the fill
+// height) as a cone no steeper than 60° and no flatter than 10°, and no narrower than the
+// cylinder it leaves.
+HeapExtentBounds heapExtentBounds(const HeapConfig& c) {
+  const double radius = 0.5 * c.cylinderDiameterMm;
+  const double seeds = c.fillCount * c.volumeMeanMm3 / 0.6;
+  const double bulk = c.fillHeightMm ? std::min(seeds, std::numbers::pi * radius * radius * *c.fillHeightMm) : seeds;
+  const auto tanDeg = [](double deg) { return std::tan(deg * std::numbers::pi / 180); };
+  const auto coneRadius = [&](double deg) { return std::cbrt(3 * bulk / (std::numbers::pi * tanDeg(deg))); };
+  return {std::max(radius, coneRadius(60)), coneRadius(10) * tanDeg(10)};
+}
+
+}  // namespace
+
 HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin, const std::filesystem::path& baseDir,
                            const std::vector<std::string>& overrides, const std::string& defaultLabel) {
+  refuseMovedCameraKeys(user, origin);
   const nlohmann::json j =
       applyOverrides(heapConfigDefaults(), overlayConfig(heapConfigDefaults(), user, origin), overrides);
   const ConfigReader r{j, origin};
@@ -160,8 +181,7 @@ HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin
   c.vtkSeries = r.boolean("/output/vtk_series");
   c.vtkIntervalS = r.positive("/output/vtk_interval_s");
   c.render = r.boolean("/output/render");
-  c.viewsDeg = r.numbers("/output/views_deg");
-  c.pxPerMm = r.positive("/output/px_per_mm");
+  c.camera = readCameraConfig(r, heapExtentBounds(c));
   return c;
 }
 

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "camera_config.h"
 #include "repose/dem/types.h"
 
 namespace repose::cli {
@@ -65,8 +66,7 @@ struct HeapConfig {
   bool vtkSeries = false;
   double vtkIntervalS = 0;
   bool render = false;
-  std::vector<double> viewsDeg;
-  double pxPerMm = 0;
+  CameraConfig camera;  ///< how the heap is rendered (when render is on)
 
   nlohmann::json json;  ///< the full configuration after defaults and overrides, for result.json
 };

@@ -76,32 +76,37 @@ struct StageRun {
 json renderAndMeasure(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii,
                       const HeapConfig& c, const fs::path& outDir, std::vector<std::string>& warnings) {
   std::vector<image::Sphere> spheres(centres.size());
-  double reach = 0, top = 0;
+  std::vector<double> reaches(centres.size());
+  double top = 0;
   for (std::size_t i = 0; i < centres.size(); ++i) {
     spheres[i] = {centres[i].x(), centres[i].y(), centres[i].z(), radii[i]};
-    reach = std::max(reach, std::hypot(centres[i].x(), centres[i].y()) + radii[i]);
+    reaches[i] = std::hypot(centres[i].x(), centres[i].y()) + radii[i];
     top = std::max(top, centres[i].z() + radii[i]);
   }
-  image::RenderOptions ro;
-  ro.pxPerMm = c.pxPerMm;
-  ro.axisM = cv::Point2d(0, 0);
-  // Room for the whole heap plus a margin, the base at 80 % of the height as in a photo.
-  ro.width = static_cast<int>(std::ceil(2 * (1e3 * reach + 15) * c.pxPerMm));
-  ro.height = static_cast<int>(std::ceil((1e3 * top + 20) * c.pxPerMm / 0.8));
+  // A picture sized to the heap holds every sphere; a picture of a given size must hold the heap,
+  // and a few seeds that rolled away may fall outside it, as in a photo.
+  const double reachAll = reaches.empty() ? 0 : *std::max_element(reaches.begin(), reaches.end());
+  double reach = reachAll;
+  if (c.camera.widthPx && !reaches.empty()) {
+    const auto at = reaches.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(reaches.size() - 1));
+    std::nth_element(reaches.begin(), at, reaches.end());
+    reach = *at;
+  }
   image::MeasureOptions mo;
   mo.fitFrom = c.windowLow;
   mo.fitTo = c.windowHigh;
   try {
+    const auto ro = heapRenderOptions(c.camera, 1e3 * reach, 1e3 * top);
     image::HeapRenderer renderer;
     const auto m =
-        image::measureViews(renderer, spheres, ro, c.viewsDeg, mo,
+        image::measureViews(renderer, spheres, ro, c.camera.azimuthsDeg, mo,
                             [&](double azimuth, const cv::Mat& render, const image::HeapMeasurement& hm) {
                               writeImageAtomically(viewImagePath(outDir / "heap.png", azimuth, true), render);
                               writeImageAtomically(viewImagePath(outDir / "heap.png", azimuth, true, "_overlay"),
                                                    image::drawMeasurementOverlay(render, hm));
                             });
     json j = viewsToJson(m);
-    j["px_per_mm"] = c.pxPerMm;
+    j["px_per_mm"] = c.camera.pxPerMm;
     return j;
   } catch (const std::exception& e) {
     warnings.push_back(std::string("rendered views not measured: ") + e.what());
@@ -528,10 +533,7 @@ json HeapTest::runStages() {
     writeResult(false);
     throw std::runtime_error(error + "; final state in " + ctl_.outDir.string());
   }
-  if (c_.render && !c_.viewsDeg.empty())
-    result_["image"] = renderAndMeasure(centres, radii, c_, ctl_.outDir, warnings_);
-  else if (c_.render)
-    warnings_.push_back("/output/render is true but /output/views_deg is empty: no view was rendered");
+  if (c_.render) result_["image"] = renderAndMeasure(centres, radii, c_, ctl_.outDir, warnings_);
   result_["spheres"] = w.sphereCount();
   result_["seeds"] = w.bodyCount();
   result_["simulated_s"] = w.time();
