@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "atomic_file.h"
+#include "repose/dem/atomic_file.h"
 
 namespace dem {
 

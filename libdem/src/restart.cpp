@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.h"
+#include "repose/dem/atomic_file.h"
 #include "world_impl.h"
 
 namespace dem {
@@ -208,32 +208,29 @@ void dynamicState(Io& io, S& w) {
 
 void World::saveRestart(const std::string& path) const {
   const Impl& s = *impl_;
-  writeFileAtomically(
-      path,
-      [&s](std::ostream& out) {
-        Writer w{out};
-        out.write(kMagic, sizeof kMagic);
-        writeDef(w, s.def);
-        const std::size_t nm = s.materials.size();
-        w.pod<std::uint64_t>(nm);
-        for (std::size_t a = 0; a < nm; ++a) w.pod(s.materials.material(static_cast<MaterialId>(a)));
-        for (std::size_t a = 0; a < nm; ++a)
-          for (std::size_t b = 0; b < nm; ++b)
-            w.pod(s.materials.pairDef(static_cast<MaterialId>(a), static_cast<MaterialId>(b)));
-        w.pod<std::uint64_t>(s.types.size());
-        for (const ClumpType& t : s.types) {
-          w.pod(t.material);
-          w.vec(t.shape.centres);
-          w.vec(t.shape.radii);
-          massProperties(w, t.mass);
-        }
-        w.vec(s.walls);
-        w.vec(s.bodies.type);
-        dynamicState(w, s);
-        w.pod(s.wallStride), w.pod(s.dt), w.pod(s.time), w.pod(s.steps), w.pod(s.forcesValid), w.pod(s.listValid);
-        w.pod(s.skin), w.pod(s.maxRadius), w.pod(s.worstPairOverlap), w.pod(s.worstWallOverlap);
-      },
-      true);
+  writeFileAtomically(path, [&s](std::ostream& out) {
+    Writer w{out};
+    out.write(kMagic, sizeof kMagic);
+    writeDef(w, s.def);
+    const std::size_t nm = s.materials.size();
+    w.pod<std::uint64_t>(nm);
+    for (std::size_t a = 0; a < nm; ++a) w.pod(s.materials.material(static_cast<MaterialId>(a)));
+    for (std::size_t a = 0; a < nm; ++a)
+      for (std::size_t b = 0; b < nm; ++b)
+        w.pod(s.materials.pairDef(static_cast<MaterialId>(a), static_cast<MaterialId>(b)));
+    w.pod<std::uint64_t>(s.types.size());
+    for (const ClumpType& t : s.types) {
+      w.pod(t.material);
+      w.vec(t.shape.centres);
+      w.vec(t.shape.radii);
+      massProperties(w, t.mass);
+    }
+    w.vec(s.walls);
+    w.vec(s.bodies.type);
+    dynamicState(w, s);
+    w.pod(s.wallStride), w.pod(s.dt), w.pod(s.time), w.pod(s.steps), w.pod(s.forcesValid), w.pod(s.listValid);
+    w.pod(s.skin), w.pod(s.maxRadius), w.pod(s.worstPairOverlap), w.pod(s.worstWallOverlap);
+  });
 }
 
 World World::loadRestart(const std::string& path) {

@@ -1,13 +1,12 @@
 #pragma once
 
-#include <filesystem>
-#include <string_view>
+#include "repose/dem/atomic_file.h"
 
 namespace repose::cli {
 
-/// Writes `content` to `target` through a temporary file in the same directory and a rename,
-/// so a reader never sees half a file and an interrupted write leaves the old file intact.
-/// Creates missing parent directories. Throws std::runtime_error naming the file.
-void writeFileAtomically(const std::filesystem::path& target, std::string_view content);
+/// Every file the tools write goes through libdem's one atomic writer (repose/dem/atomic_file.h):
+/// a temporary per process and write, a rename, parent directories created, and errors that name
+/// the file and the reason.
+using dem::writeFileAtomically;
 
 }  // namespace repose::cli
