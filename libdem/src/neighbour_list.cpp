@@ -20,87 +20,13 @@ void World::Impl::buildList() {
   ++profile.listRebuilds;
   std::swap(pairs, oldPairs);
   skin = def.skinFraction * maxRadius;
-  // Grid over the bounding box; cell edge ≥ the largest cut-off 2 R_max + skin. A sparse cloud
-  // (a few escaping spheres) coarsens the grid instead of allocating a huge one.
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for (std::size_t s = 0; s < n; ++s) {
-    lo = lo.cwiseMin(spheres.x[s]);
-    hi = hi.cwiseMax(spheres.x[s]);
-  }
-  double cell = 2 * maxRadius + skin;
-  std::array<long, 3> dims{1, 1, 1};
-  if (n > 0) {
-    for (;;) {
-      long total = 1;
-      for (int a = 0; a < 3; ++a) {
-        dims[a] = static_cast<long>((hi[a] - lo[a]) / cell) + 1;
-        total *= dims[a];
-      }
-      if (total <= static_cast<long>(8 * n + 64)) break;
-      cell *= 1.5;
-    }
-  }
+  const CellGrid grid = listGrid();
   if (def.reorderEvery > 0 && (rebuildsSinceSort == 0 || rebuildsSinceSort >= def.reorderEvery)) {
-    reorderBodies(lo, cell, dims);
+    reorderBodies(grid.lo, grid.cell, grid.dims);
     rebuildsSinceSort = 0;
   }
   ++rebuildsSinceSort;
-  const std::size_t oldRows = oldPairs.rowStart.empty() ? 0 : oldPairs.rowStart.size() - 1;
-  const long cells = dims[0] * dims[1] * dims[2];
-  const double invCell = 1 / cell;
-  sphereCell.resize(n);
-  cellStart.assign(static_cast<std::size_t>(cells) + 1, 0);
-  auto coord = [&](const Eigen::Vector3d& x, int a) {
-    return std::min(dims[a] - 1, static_cast<long>((x[a] - lo[a]) * invCell));
-  };
-  for (std::size_t s = 0; s < n; ++s) {
-    const Eigen::Vector3d& x = spheres.x[s];
-    const long c = (coord(x, 2) * dims[1] + coord(x, 1)) * dims[0] + coord(x, 0);
-    sphereCell[s] = static_cast<std::uint32_t>(c);
-    ++cellStart[static_cast<std::size_t>(c) + 1];
-  }
-  for (long c = 0; c < cells; ++c) cellStart[c + 1] += cellStart[c];
-  cellSphere.resize(n);
-  {
-    std::vector<std::uint32_t>& fill = rowCount;  // reused as the per-cell insertion cursor
-    fill.assign(cellStart.begin(), cellStart.end() - 1);
-    for (std::size_t s = 0; s < n; ++s) cellSphere[fill[sphereCell[s]]++] = static_cast<std::uint32_t>(s);
-  }
-
-  // Writes the partners j > i of sphere i (other bodies, within the cut-off) into `row` from
-  // `used` on, in cell order, and returns the new end. The test of a candidate decides only
-  // whether the next write is kept, not whether it happens: the three conditions are data the
-  // branch predictor cannot learn, and the branchy form of this loop ran at about one
-  // instruction per cycle. The row only ever grows, so a candidate's slot is not zeroed first.
-  auto appendPartners = [&](std::size_t i, std::vector<std::uint32_t>& row, std::size_t used) {
-    const Eigen::Vector3d& xi = spheres.x[i];
-    const long cx = coord(xi, 0), cy = coord(xi, 1), cz = coord(xi, 2);
-    const std::uint32_t bi = spheres.body[i];
-    const double ri = spheres.r[i] + skin;
-    std::uint32_t ranges[9][2];
-    std::size_t nRanges = 0, candidates = 0;
-    for (long z = std::max(0L, cz - 1); z <= std::min(dims[2] - 1, cz + 1); ++z)
-      for (long y = std::max(0L, cy - 1); y <= std::min(dims[1] - 1, cy + 1); ++y) {
-        const long cellRow = (z * dims[1] + y) * dims[0];
-        const std::uint32_t begin = cellStart[cellRow + std::max(0L, cx - 1)];
-        const std::uint32_t end = cellStart[cellRow + std::min(dims[0] - 1, cx + 1) + 1];
-        ranges[nRanges][0] = begin, ranges[nRanges][1] = end;
-        ++nRanges;
-        candidates += end - begin;
-      }
-    if (row.size() < used + candidates) row.resize(used + candidates);
-    std::uint32_t* out = row.data() + used;
-    std::size_t kept = 0;
-    for (std::size_t r = 0; r < nRanges; ++r)
-      for (std::uint32_t k = ranges[r][0]; k < ranges[r][1]; ++k) {
-        const std::uint32_t j = cellSphere[k];
-        const double cut = ri + spheres.r[j];
-        const bool partner = (j > i) & (spheres.body[j] != bi) & ((spheres.x[j] - xi).squaredNorm() < cut * cut);
-        out[kept] = j;
-        kept += partner;
-      }
-    return used + kept;
-  };
+  binSpheres(grid);
 
   // One search pass: each thread collects the rows of a contiguous block of spheres (its share,
   // searchBlocks) into its own buffer (rows sorted by j), then, once the row offsets are known,
@@ -121,64 +47,17 @@ void World::Impl::buildList() {
     const std::size_t lo = planned ? rowBlocks[t] : n * t / team;
     const std::size_t hi = planned ? rowBlocks[t + 1] : n * (t + 1) / team;
     std::vector<std::uint32_t>& buffer = rowScratch[t].value;
-    std::size_t used = 0;  // the thread's rows: buffer[0, used)
     const auto searchBegin = std::chrono::steady_clock::now();
-    for (std::size_t i = lo; i < hi; ++i) {
-      const std::size_t begin = used;
-      used = appendPartners(i, buffer, used);
-      std::sort(buffer.begin() + static_cast<std::ptrdiff_t>(begin),
-                buffer.begin() + static_cast<std::ptrdiff_t>(used));
-      pairs.rowStart[i + 1] = static_cast<std::uint32_t>(used - begin);
-    }
+    const std::size_t used = searchRows(grid, lo, hi, buffer);  // the thread's rows: buffer[0, used)
     searchSeconds[t] =
         planned ? std::chrono::duration<double>(std::chrono::steady_clock::now() - searchBegin).count() : 0;
 #pragma omp barrier
 #pragma omp single
-    {
-      for (std::size_t i = 0; i < n; ++i) pairs.rowStart[i + 1] += pairs.rowStart[i];
-      const std::size_t total = pairs.rowStart[n];
-      pairs.j.resize(total);
-      pairs.history.resize(total);
-      pairs.rollingSpring.resize(rollingSprings() ? total : 0);
-      pairs.reduced.resize(total);
-      pairs.touching.resize(total);
-      pairs.pairCol.resize(total);
-      pairs.colResult.resize(total);
-      pairs.colStart.resize(n + 1);
-      pairs.firstColumnRow.resize(nb);
-      pairs.lastColumnRow.resize(nb);
-      wallNear.resize(n);
-      bodyWork.resize(nb);
-      bodyLastPartner.resize(nb);
-    }
+    sizeList();
     const std::uint32_t pairBegin = pairs.rowStart[lo], pairEnd = pairs.rowStart[hi];
     if (hi > lo)
       std::copy(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(used), pairs.j.begin() + pairBegin);
-    const bool rolling = rollingSprings();
-    for (std::size_t i = lo; i < hi; ++i) {
-      // Carry the history of pairs that were in the old list (both rows sorted: a merge).
-      std::uint32_t o = 0, oEnd = 0;
-      if (i < oldRows) {
-        o = oldPairs.rowStart[i];
-        oEnd = oldPairs.rowStart[i + 1];
-      }
-      const double ri = spheres.r[i], mi = constantsOf(spheres.body[i]).mass;
-      for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p) {
-        const std::uint32_t j = pairs.j[p];
-        const double rj = spheres.r[j], mj = constantsOf(spheres.body[j]).mass;
-        pairs.reduced[p] = {ri * rj / (ri + rj), mi * mj / (mi + mj)};
-        while (o < oEnd && oldPairs.j[o] < j) ++o;
-        if (o < oEnd && oldPairs.j[o] == j && oldPairs.touching[o]) {
-          pairs.history[p] = oldPairs.history[o];
-          if (rolling) pairs.rollingSpring[p] = oldPairs.rollingSpring[o];
-          pairs.touching[p] = 1;
-        } else {
-          pairs.history[p] = {};
-          if (rolling) pairs.rollingSpring[p].setZero();
-          pairs.touching[p] = 0;
-        }
-      }
-    }
+    carryHistory(lo, hi);
     // Transpose: for each sphere, the column slots of the pairs in which it is j, in pair order;
     // per body the lowest and highest row that writes one of them. Each thread counts the columns
     // of its rows; a sphere's slots for the rows of thread t then begin after those of the lower
@@ -191,27 +70,7 @@ void World::Impl::buildList() {
     foldColumnRows(lo, hi, mine.firstRow, mine.lastRow);
 #pragma omp barrier
 #pragma omp single
-    {
-      pairs.colStart[0] = 0;
-      for (std::size_t s = 0; s < n; ++s) {
-        std::uint32_t next = pairs.colStart[s];
-        for (std::size_t u = 0; u < team; ++u) {
-          const std::uint32_t count = columnScratch[u].value.cursor[s];
-          columnScratch[u].value.cursor[s] = next;
-          next += count;
-        }
-        pairs.colStart[s + 1] = next;
-      }
-      for (std::size_t b = 0; b < nb; ++b) {
-        std::uint32_t first = static_cast<std::uint32_t>(n), last = 0;
-        for (std::size_t u = 0; u < team; ++u) {
-          first = std::min(first, columnScratch[u].value.firstRow[b]);
-          last = std::max(last, columnScratch[u].value.lastRow[b]);
-        }
-        pairs.firstColumnRow[b] = first;
-        pairs.lastColumnRow[b] = last;
-      }
-    }
+    placeColumns(team);
     for (std::size_t i = lo; i < hi; ++i)
       for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p)
         pairs.pairCol[p] = mine.cursor[pairs.j[p]]++;
@@ -227,6 +86,169 @@ void World::Impl::buildList() {
   listValid = true;
   noteWallPoints();
   partitionBodies(static_cast<std::size_t>(nt), nt > 1);
+}
+
+World::Impl::CellGrid World::Impl::listGrid() const {
+  // Cell edge ≥ the largest cut-off 2 R_max + skin. A sparse cloud (a few escaping spheres)
+  // coarsens the grid instead of allocating a huge one.
+  const std::size_t n = spheres.size();
+  CellGrid grid;
+  grid.lo = Eigen::Vector3d::Constant(1e300);
+  Eigen::Vector3d hi = -grid.lo;
+  for (std::size_t s = 0; s < n; ++s) {
+    grid.lo = grid.lo.cwiseMin(spheres.x[s]);
+    hi = hi.cwiseMax(spheres.x[s]);
+  }
+  grid.cell = 2 * maxRadius + skin;
+  if (n > 0) {
+    for (;;) {
+      long total = 1;
+      for (int a = 0; a < 3; ++a) {
+        grid.dims[a] = static_cast<long>((hi[a] - grid.lo[a]) / grid.cell) + 1;
+        total *= grid.dims[a];
+      }
+      if (total <= static_cast<long>(8 * n + 64)) break;
+      grid.cell *= 1.5;
+    }
+  }
+  grid.invCell = 1 / grid.cell;
+  return grid;
+}
+
+void World::Impl::binSpheres(const CellGrid& grid) {
+  const std::size_t n = spheres.size();
+  const long cells = grid.cells();
+  sphereCell.resize(n);
+  cellStart.assign(static_cast<std::size_t>(cells) + 1, 0);
+  for (std::size_t s = 0; s < n; ++s) {
+    const long c = grid.cellOf(spheres.x[s]);
+    sphereCell[s] = static_cast<std::uint32_t>(c);
+    ++cellStart[static_cast<std::size_t>(c) + 1];
+  }
+  for (long c = 0; c < cells; ++c) cellStart[c + 1] += cellStart[c];
+  cellSphere.resize(n);
+  std::vector<std::uint32_t>& fill = rowCount;  // reused as the per-cell insertion cursor
+  fill.assign(cellStart.begin(), cellStart.end() - 1);
+  for (std::size_t s = 0; s < n; ++s) cellSphere[fill[sphereCell[s]]++] = static_cast<std::uint32_t>(s);
+}
+
+std::size_t World::Impl::appendPartners(const CellGrid& grid, std::size_t i, std::vector<std::uint32_t>& row,
+                                        std::size_t used) const {
+  // The test of a candidate decides only whether the next write is kept, not whether it happens:
+  // the three conditions are data the branch predictor cannot learn, and the branchy form of this
+  // loop ran at about one instruction per cycle. The row only ever grows, so a candidate's slot is
+  // not zeroed first.
+  const std::array<long, 3>& dims = grid.dims;
+  const Eigen::Vector3d& xi = spheres.x[i];
+  const long cx = grid.coord(xi, 0), cy = grid.coord(xi, 1), cz = grid.coord(xi, 2);
+  const std::uint32_t bi = spheres.body[i];
+  const double ri = spheres.r[i] + skin;
+  std::uint32_t ranges[9][2];
+  std::size_t nRanges = 0, candidates = 0;
+  for (long z = std::max(0L, cz - 1); z <= std::min(dims[2] - 1, cz + 1); ++z)
+    for (long y = std::max(0L, cy - 1); y <= std::min(dims[1] - 1, cy + 1); ++y) {
+      const long cellRow = (z * dims[1] + y) * dims[0];
+      const std::uint32_t begin = cellStart[cellRow + std::max(0L, cx - 1)];
+      const std::uint32_t end = cellStart[cellRow + std::min(dims[0] - 1, cx + 1) + 1];
+      ranges[nRanges][0] = begin, ranges[nRanges][1] = end;
+      ++nRanges;
+      candidates += end - begin;
+    }
+  if (row.size() < used + candidates) row.resize(used + candidates);
+  std::uint32_t* out = row.data() + used;
+  std::size_t kept = 0;
+  for (std::size_t r = 0; r < nRanges; ++r)
+    for (std::uint32_t k = ranges[r][0]; k < ranges[r][1]; ++k) {
+      const std::uint32_t j = cellSphere[k];
+      const double cut = ri + spheres.r[j];
+      const bool partner = (j > i) & (spheres.body[j] != bi) & ((spheres.x[j] - xi).squaredNorm() < cut * cut);
+      out[kept] = j;
+      kept += partner;
+    }
+  return used + kept;
+}
+
+std::size_t World::Impl::searchRows(const CellGrid& grid, std::size_t lo, std::size_t hi,
+                                    std::vector<std::uint32_t>& buffer) {
+  std::size_t used = 0;
+  for (std::size_t i = lo; i < hi; ++i) {
+    const std::size_t begin = used;
+    used = appendPartners(grid, i, buffer, used);
+    std::sort(buffer.begin() + static_cast<std::ptrdiff_t>(begin), buffer.begin() + static_cast<std::ptrdiff_t>(used));
+    pairs.rowStart[i + 1] = static_cast<std::uint32_t>(used - begin);
+  }
+  return used;
+}
+
+void World::Impl::sizeList() {
+  const std::size_t n = spheres.size(), nb = bodies.size();
+  for (std::size_t i = 0; i < n; ++i) pairs.rowStart[i + 1] += pairs.rowStart[i];
+  const std::size_t total = pairs.rowStart[n];
+  pairs.j.resize(total);
+  pairs.history.resize(total);
+  pairs.rollingSpring.resize(rollingSprings() ? total : 0);
+  pairs.reduced.resize(total);
+  pairs.touching.resize(total);
+  pairs.pairCol.resize(total);
+  pairs.colResult.resize(total);
+  pairs.colStart.resize(n + 1);
+  pairs.firstColumnRow.resize(nb);
+  pairs.lastColumnRow.resize(nb);
+  wallNear.resize(n);
+  bodyWork.resize(nb);
+  bodyLastPartner.resize(nb);
+}
+
+void World::Impl::carryHistory(std::size_t lo, std::size_t hi) {
+  const std::size_t oldRows = oldPairs.rowStart.empty() ? 0 : oldPairs.rowStart.size() - 1;
+  const bool rolling = rollingSprings();
+  for (std::size_t i = lo; i < hi; ++i) {
+    // Both rows sorted by j: a merge.
+    std::uint32_t o = 0, oEnd = 0;
+    if (i < oldRows) {
+      o = oldPairs.rowStart[i];
+      oEnd = oldPairs.rowStart[i + 1];
+    }
+    const double ri = spheres.r[i], mi = constantsOf(spheres.body[i]).mass;
+    for (std::uint32_t p = pairs.rowStart[i]; p < pairs.rowStart[i + 1]; ++p) {
+      const std::uint32_t j = pairs.j[p];
+      const double rj = spheres.r[j], mj = constantsOf(spheres.body[j]).mass;
+      pairs.reduced[p] = {ri * rj / (ri + rj), mi * mj / (mi + mj)};
+      while (o < oEnd && oldPairs.j[o] < j) ++o;
+      if (o < oEnd && oldPairs.j[o] == j && oldPairs.touching[o]) {
+        pairs.history[p] = oldPairs.history[o];
+        if (rolling) pairs.rollingSpring[p] = oldPairs.rollingSpring[o];
+        pairs.touching[p] = 1;
+      } else {
+        pairs.history[p] = {};
+        if (rolling) pairs.rollingSpring[p].setZero();
+        pairs.touching[p] = 0;
+      }
+    }
+  }
+}
+
+void World::Impl::placeColumns(std::size_t team) {
+  const std::size_t n = spheres.size(), nb = bodies.size();
+  pairs.colStart[0] = 0;
+  for (std::size_t s = 0; s < n; ++s) {
+    std::uint32_t next = pairs.colStart[s];
+    for (std::size_t u = 0; u < team; ++u) {
+      const std::uint32_t count = columnScratch[u].value.cursor[s];
+      columnScratch[u].value.cursor[s] = next;
+      next += count;
+    }
+    pairs.colStart[s + 1] = next;
+  }
+  for (std::size_t b = 0; b < nb; ++b) {
+    std::uint32_t first = static_cast<std::uint32_t>(n), last = 0;
+    for (std::size_t u = 0; u < team; ++u) {
+      first = std::min(first, columnScratch[u].value.firstRow[b]);
+      last = std::max(last, columnScratch[u].value.lastRow[b]);
+    }
+    pairs.firstColumnRow[b] = first;
+    pairs.lastColumnRow[b] = last;
+  }
 }
 
 std::vector<std::size_t> World::Impl::searchBlocks(std::size_t team) {

@@ -308,7 +308,40 @@ struct World::Impl {
   bool nearAWall(std::size_t s) const;  // sphere s's entry of wallNear
   bool wallsMovedOn() const;            // a wall is more than half the skin from wallPointAtNear, or new
   void buildList();                     // cell grid and Verlet list, history carried over
-  void findColumnRows();                // PairList::firstColumnRow and lastColumnRow from the rows
+  /// The list build's grid over the spheres' bounding box: its low corner, the cell edge and the
+  /// cells along each axis, cell (x, y, z) numbered (z · dims[1] + y) · dims[0] + x.
+  struct CellGrid {
+    Eigen::Vector3d lo;
+    double cell = 0, invCell = 0;
+    std::array<long, 3> dims{1, 1, 1};
+    long cells() const { return dims[0] * dims[1] * dims[2]; }
+    long coord(const Eigen::Vector3d& x, int a) const {
+      return std::min(dims[a] - 1, static_cast<long>((x[a] - lo[a]) * invCell));
+    }
+    long cellOf(const Eigen::Vector3d& x) const {
+      return (coord(x, 2) * dims[1] + coord(x, 1)) * dims[0] + coord(x, 0);
+    }
+  };
+  CellGrid listGrid() const;
+  /// sphereCell, and cellStart and cellSphere: the spheres by cell (a counting sort).
+  void binSpheres(const CellGrid& grid);
+  /// Writes the partners j > i of sphere i (other bodies, within the cut-off) into `row` from
+  /// `used` on, in cell order, and returns the new end.
+  [[gnu::always_inline]] inline std::size_t appendPartners(const CellGrid& grid, std::size_t i,
+                                                           std::vector<std::uint32_t>& row, std::size_t used) const;
+  /// The rows of spheres [lo, hi), each sorted by j, into `buffer` from 0 on, their lengths into
+  /// pairs.rowStart[i + 1]; returns the entries used.
+  std::size_t searchRows(const CellGrid& grid, std::size_t lo, std::size_t hi, std::vector<std::uint32_t>& buffer);
+  /// Once the rows' lengths are in: the row offsets, and the list's arrays and the per-sphere and
+  /// per-body tables sized for it.
+  void sizeList();
+  /// Each pair of the rows [lo, hi): its reduced radius and mass, and the history of the same
+  /// pair in oldPairs if it touched there, else none.
+  void carryHistory(std::size_t lo, std::size_t hi);
+  /// From the columns the `team` threads counted in columnScratch: colStart, each thread's first
+  /// slot per sphere (in the cursors), and per body the first and last row writing a column.
+  void placeColumns(std::size_t team);
+  void findColumnRows();  // PairList::firstColumnRow and lastColumnRow from the rows
   /// Per body, the lowest and highest of the rows [lo, hi) that write one of its column slots,
   /// folded into `first` and `last` (which start at the sphere count and 0).
   void foldColumnRows(std::size_t lo, std::size_t hi, std::vector<std::uint32_t>& first,
