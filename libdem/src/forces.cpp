@@ -224,30 +224,51 @@ static WaitPolicy waitPolicy() {
   return policy;
 }
 
+namespace {
+
+constexpr std::int64_t noBody = -1;
+
+// What one block of one step found: the largest overlap / radius (pair, wall), the contacts, the
+// lowest body too fast or not finite, whether a sphere left its skin in the drift into the next
+// step. One cache line each: blocks of different threads must not share one (false sharing).
+struct alignas(64) Tally {
+  double worstPair = 0, worstWall = 0;
+  std::int64_t pairs = 0, walls = 0;
+  std::int64_t unstable = noBody;
+  bool moved = false;
+  double seconds = 0;  // the thread's time on the block, waits excluded
+};
+
+// The step's tallies in block order: the first unstable body is then the lowest.
+Tally sumTallies(const std::vector<Tally>& tally) {
+  Tally sum;
+  for (const Tally& t : tally) {
+    sum.worstPair = std::max(sum.worstPair, t.worstPair);
+    sum.worstWall = std::max(sum.worstWall, t.worstWall);
+    sum.pairs += t.pairs;
+    sum.walls += t.walls;
+    if (sum.unstable == noBody) sum.unstable = t.unstable;
+    sum.moved = sum.moved || t.moved;
+  }
+  return sum;
+}
+
+// A block's feeders (bodies whose rows write columns of higher blocks) compute their contacts
+// first and then publish it, stamped with the step: a higher block's body that needs these
+// columns finishes at its turn if they are done, else after its own block, and waits only if
+// they are still not done then.
+struct alignas(64) Progress {
+  std::atomic<std::int64_t> feedersStep{-1};
+};
+
+}  // namespace
+
 World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
   using clock = std::chrono::steady_clock;
   auto sec = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
   const std::size_t parts = parallel() ? static_cast<std::size_t>(threads()) : 1;
   const std::vector<std::uint32_t>& blocks = bodyBlocks(parts);
-  constexpr std::int64_t none = -1;
-  // Per block: largest overlap / radius (pair, wall), contacts, the lowest body too fast or not
-  // finite, a sphere out of its skin after the next drift. One cache line each: blocks of
-  // different threads must not share one (false sharing).
-  struct alignas(64) Tally {
-    double worstPair = 0, worstWall = 0;
-    std::int64_t pairs = 0, walls = 0;
-    std::int64_t unstable = none;
-    bool moved = false;
-    double seconds = 0;  // the thread's time on the block, waits excluded
-  };
   std::vector<Tally> tally(parts);
-  // A block's feeders (bodies whose rows write columns of higher blocks) compute their contacts
-  // first and then publish it, stamped with the step: a higher block's body that needs these
-  // columns finishes at its turn if they are done, else after its own block, and waits only if
-  // they are still not done then.
-  struct alignas(64) Progress {
-    std::atomic<std::int64_t> feedersStep{-1};
-  };
   std::vector<Progress> progress(parts);
   if (deferredBodies.size() < parts) deferredBodies.resize(parts);
   if (pairs.columnSum.size() != bodies.size()) pairs.columnSum.assign(bodies.size(), {});
@@ -297,7 +318,7 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
       unstableBody = unstable(b);
       if (driftNext) t.moved = driftBody(b, next, k, force, torque) || t.moved;
     }
-    if (unstableBody && (t.unstable == none || static_cast<std::int64_t>(b) < t.unstable))
+    if (unstableBody && (t.unstable == noBody || static_cast<std::int64_t>(b) < t.unstable))
       t.unstable = static_cast<std::int64_t>(b);
   };
   // Every term on body b in a fixed order: gravity, each sphere's walls and row pairs (the column
@@ -353,33 +374,27 @@ World::Impl::Steps World::Impl::contactSteps(std::int64_t maxSteps, bool kick) {
     if (parts > 1) t.seconds = std::chrono::duration<double>(clock::now() - blockBegin - waited).count();
     tally[k] = t;
   };
-  // The serial part between the steps: the blocks' tallies in block order (the first unstable
-  // body is then the lowest), the step counted and the walls moved on; it says whether the batch
-  // ends here: at its last step, before a list rebuild, or at an unstable body.
+  // The serial part between the steps: the blocks' tallies summed, the step counted and the walls
+  // moved on; it says whether the batch ends here: at its last step, before a list rebuild, or at
+  // an unstable body.
   auto closeStep = [&](std::int64_t s) {
-    worstPairOverlap = worstWallOverlap = 0;
-    bool moved = false;  // a sphere left its skin in the drift into the next step
-    std::int64_t unstableBody = none;
     if (blockSeconds.size() == parts)
       for (std::size_t k = 0; k < parts; ++k) blockSeconds[k] += tally[k].seconds;
-    for (const Tally& t : tally) {
-      worstPairOverlap = std::max(worstPairOverlap, t.worstPair);
-      worstWallOverlap = std::max(worstWallOverlap, t.worstWall);
-      profile.pairContacts += t.pairs;
-      profile.wallContacts += t.walls;
-      if (unstableBody == none) unstableBody = t.unstable;
-      moved = moved || t.moved;
-    }
+    const Tally sum = sumTallies(tally);
+    worstPairOverlap = sum.worstPair;
+    worstWallOverlap = sum.worstWall;
+    profile.pairContacts += sum.pairs;
+    profile.wallContacts += sum.walls;
     profile.pairsListed += static_cast<std::int64_t>(pairs.size());
     done.steps = s + 1;
-    done.unstableBody = unstableBody;
+    done.unstableBody = sum.unstable;
     if (!kick) return true;
     time += dt;
     ++steps;
     ++profile.steps;
-    if (unstableBody != none || s + 1 == maxSteps) return true;
+    if (sum.unstable != noBody || s + 1 == maxSteps) return true;
     moveWalls();  // the rest of the next step's drift
-    done.stale = moved || !listValid;
+    done.stale = sum.moved || !listValid;
     return done.stale;
   };
   auto prepareStep = [&](std::int64_t s) {
