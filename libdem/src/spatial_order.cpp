@@ -36,11 +36,40 @@ void permute(std::vector<T>& v, const std::vector<std::uint32_t>& from) {
 bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell, const std::array<long, 3>& dims) {
   const std::size_t nb = bodies.size(), ns = spheres.size();
   if (nb < 2) return false;
-  // New order: by the key of the body's cell, ties by the current slot (stable). The key's grid
-  // halves the list's cells, so that within a list cell, too, the order follows space and not the
-  // order the bodies came in: a shuffled lattice then runs as fast as one added in order
+  const std::vector<std::uint32_t> bodyFrom = bodiesInCellOrder(lo, cell, dims);  // new slot → old slot
+  bool identity = true;
+  for (std::size_t k = 0; k < nb && identity; ++k) identity = bodyFrom[k] == k;
+  if (identity) return false;
+  std::vector<std::uint32_t> bodyTo(nb);  // old slot → new slot
+  for (std::size_t k = 0; k < nb; ++k) bodyTo[bodyFrom[k]] = static_cast<std::uint32_t>(k);
+  // Spheres follow their bodies, keeping their order within a body.
+  std::vector<std::uint32_t> sphereFrom;
+  sphereFrom.reserve(ns);
+  for (std::uint32_t ob : bodyFrom)
+    for (std::uint32_t s = 0; s < bodies.sphereCount[ob]; ++s) sphereFrom.push_back(bodies.firstSphere[ob] + s);
+  std::vector<std::uint32_t> sphereTo(ns);
+  for (std::size_t k = 0; k < ns; ++k) sphereTo[sphereFrom[k]] = static_cast<std::uint32_t>(k);
+    // Three independent moves, on the list build's threads.
+#pragma omp parallel sections num_threads(parallel() ? threads() : 1)
+  {
+#pragma omp section
+    moveBodiesAndSpheres(bodyFrom, bodyTo, sphereFrom);
+#pragma omp section
+    moveWallRows(sphereFrom);
+#pragma omp section
+    renumberOldList(sphereTo);
+  }
+  return true;
+}
+
+std::vector<std::uint32_t> World::Impl::bodiesInCellOrder(const Eigen::Vector3d& lo, double cell,
+                                                          const std::array<long, 3>& dims) const {
+  // By the key of the body's cell, ties by the current slot (stable). The key's grid halves the
+  // list's cells, so that within a list cell, too, the order follows space and not the order the
+  // bodies came in: a shuffled lattice then runs as fast as one added in order
   // (docs/PERFORMANCE.md, "Linear cost"). A clump's centre of mass may lie just outside its
   // spheres' grid: it takes the nearest cell.
+  const std::size_t nb = bodies.size();
   constexpr long split = 2;
   std::array<long, 3> keyDims = dims;
   for (long& d : keyDims) d *= split;
@@ -54,113 +83,90 @@ bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell, const st
     keyed[b] = {order.key(at), static_cast<std::uint32_t>(b)};
   }
   std::sort(keyed.begin(), keyed.end());
-  std::vector<std::uint32_t> bodyFrom(nb);  // new slot → old slot
-  bool identity = true;
-  for (std::size_t k = 0; k < nb; ++k) {
-    bodyFrom[k] = keyed[k].second;
-    identity = identity && bodyFrom[k] == k;
+  std::vector<std::uint32_t> bodyFrom(nb);
+  for (std::size_t k = 0; k < nb; ++k) bodyFrom[k] = keyed[k].second;
+  return bodyFrom;
+}
+
+void World::Impl::moveBodiesAndSpheres(const std::vector<std::uint32_t>& bodyFrom,
+                                       const std::vector<std::uint32_t>& bodyTo,
+                                       const std::vector<std::uint32_t>& sphereFrom) {
+  const std::size_t nb = bodies.size(), ns = spheres.size();
+  std::vector<Eigen::Vector3d> v3;
+  for (auto* a : {&bodies.x, &bodies.v, &bodies.L, &bodies.w, &bodies.f, &bodies.t}) permute(*a, bodyFrom, v3);
+  permute(bodies.q, bodyFrom);
+  permute(bodies.spin, bodyFrom);
+  permute(bodies.rot, bodyFrom);
+  std::vector<std::uint32_t> u;
+  for (auto* a : {&bodies.type, &bodies.sphereCount, &bodyId}) permute(*a, bodyFrom, u);
+  for (std::uint32_t b = 0, first = 0; b < nb; ++b) {
+    bodies.firstSphere[b] = first;
+    first += bodies.sphereCount[b];
   }
-  if (identity) return false;
-  std::vector<std::uint32_t> bodyTo(nb);  // old slot → new slot
-  for (std::size_t k = 0; k < nb; ++k) bodyTo[bodyFrom[k]] = static_cast<std::uint32_t>(k);
+  for (std::size_t k = 0; k < nb; ++k) bodySlot[bodyId[k]] = static_cast<std::uint32_t>(k);
 
-  // Spheres follow their bodies, keeping their order within a body.
-  std::vector<std::uint32_t> sphereFrom;
-  sphereFrom.reserve(ns);
-  for (std::uint32_t ob : bodyFrom)
-    for (std::uint32_t s = 0; s < bodies.sphereCount[ob]; ++s) sphereFrom.push_back(bodies.firstSphere[ob] + s);
-  std::vector<std::uint32_t> sphereTo(ns);
-  for (std::size_t k = 0; k < ns; ++k) sphereTo[sphereFrom[k]] = static_cast<std::uint32_t>(k);
+  for (auto* a : {&spheres.x, &spheres.offset, &spheres.xRef}) permute(*a, sphereFrom, v3);
+  std::vector<double> d;
+  for (auto* a : {&spheres.r, &spheres.invR}) permute(*a, sphereFrom, d);
+  for (auto* a : {&spheres.body, &sphereId}) permute(*a, sphereFrom, u);
+  for (std::uint32_t& b : spheres.body) b = bodyTo[b];
+  permute(spheres.material, sphereFrom);
+  for (std::size_t k = 0; k < ns; ++k) sphereSlot[sphereId[k]] = static_cast<std::uint32_t>(k);
+}
 
-  // Three independent moves, on the list build's threads: the bodies and spheres, the wall
-  // history, and the old list.
-  auto moveBodiesAndSpheres = [&] {
-    std::vector<Eigen::Vector3d> v3;
-    for (auto* a : {&bodies.x, &bodies.v, &bodies.L, &bodies.w, &bodies.f, &bodies.t}) permute(*a, bodyFrom, v3);
-    permute(bodies.q, bodyFrom);
-    permute(bodies.spin, bodyFrom);
-    permute(bodies.rot, bodyFrom);
-    std::vector<std::uint32_t> u;
-    for (auto* a : {&bodies.type, &bodies.sphereCount, &bodyId}) permute(*a, bodyFrom, u);
-    for (std::uint32_t b = 0, first = 0; b < nb; ++b) {
-      bodies.firstSphere[b] = first;
-      first += bodies.sphereCount[b];
+void World::Impl::moveWallRows(const std::vector<std::uint32_t>& sphereFrom) {
+  if (wallStride == 0) return;
+  const std::size_t ns = spheres.size();
+  std::vector<contact::History> h(wallHistory.size());
+  std::vector<Eigen::Vector3d> rolling(wallRollingSpring.size());
+  std::vector<std::uint8_t> t(wallTouching.size());
+  for (std::size_t k = 0; k < ns; ++k)
+    for (std::size_t w = 0; w < wallStride; ++w) {
+      h[k * wallStride + w] = wallHistory[sphereFrom[k] * wallStride + w];
+      if (!rolling.empty()) rolling[k * wallStride + w] = wallRollingSpring[sphereFrom[k] * wallStride + w];
+      t[k * wallStride + w] = wallTouching[sphereFrom[k] * wallStride + w];
     }
-    for (std::size_t k = 0; k < nb; ++k) bodySlot[bodyId[k]] = static_cast<std::uint32_t>(k);
+  wallHistory.swap(h);
+  wallRollingSpring.swap(rolling);
+  wallTouching.swap(t);
+}
 
-    for (auto* a : {&spheres.x, &spheres.offset, &spheres.xRef}) permute(*a, sphereFrom, v3);
-    std::vector<double> d;
-    for (auto* a : {&spheres.r, &spheres.invR}) permute(*a, sphereFrom, d);
-    for (auto* a : {&spheres.body, &sphereId}) permute(*a, sphereFrom, u);
-    for (std::uint32_t& b : spheres.body) b = bodyTo[b];
-    permute(spheres.material, sphereFrom);
-    for (std::size_t k = 0; k < ns; ++k) sphereSlot[sphereId[k]] = static_cast<std::uint32_t>(k);
-  };
-  auto moveWallRows = [&] {
-    // Wall history rows move with their spheres.
-    if (wallStride > 0) {
-      std::vector<contact::History> h(wallHistory.size());
-      std::vector<Eigen::Vector3d> rolling(wallRollingSpring.size());
-      std::vector<std::uint8_t> t(wallTouching.size());
-      for (std::size_t k = 0; k < ns; ++k)
-        for (std::size_t w = 0; w < wallStride; ++w) {
-          h[k * wallStride + w] = wallHistory[sphereFrom[k] * wallStride + w];
-          if (!rolling.empty()) rolling[k * wallStride + w] = wallRollingSpring[sphereFrom[k] * wallStride + w];
-          t[k * wallStride + w] = wallTouching[sphereFrom[k] * wallStride + w];
-        }
-      wallHistory.swap(h);
-      wallRollingSpring.swap(rolling);
-      wallTouching.swap(t);
-    }
-  };
-  auto renumberOldList = [&] {
-    // The previous list (in oldPairs) is renumbered so that its history carries over: only
-    // touching pairs have any. A pair whose ends swap order (i' > j') sees its relative
-    // displacement and rolling spring from the other side: both change sign.
-    if (!oldPairs.rowStart.empty()) {
-      const bool withRolling = rollingSprings();
-      std::vector<std::tuple<std::uint32_t, std::uint32_t, contact::History, Eigen::Vector3d>> kept;
-      const std::size_t rows = oldPairs.rowStart.size() - 1;
-      for (std::size_t i = 0; i < rows; ++i)
-        for (std::uint32_t p = oldPairs.rowStart[i]; p < oldPairs.rowStart[i + 1]; ++p) {
-          if (!oldPairs.touching[p]) continue;
-          std::uint32_t a = sphereTo[i], b = sphereTo[oldPairs.j[p]];
-          contact::History h = oldPairs.history[p];
-          Eigen::Vector3d rolling = withRolling ? oldPairs.rollingSpring[p] : Eigen::Vector3d::Zero();
-          if (a > b) {
-            std::swap(a, b);
-            h.spring = -h.spring;
-            rolling = -rolling;
-          }
-          kept.emplace_back(a, b, h, rolling);
-        }
-      std::sort(kept.begin(), kept.end(), [](const auto& x, const auto& y) {
-        return std::tie(std::get<0>(x), std::get<1>(x)) < std::tie(std::get<0>(y), std::get<1>(y));
-      });
-      oldPairs.rowStart.assign(ns + 1, 0);
-      oldPairs.j.resize(kept.size());
-      oldPairs.history.resize(kept.size());
-      oldPairs.rollingSpring.resize(withRolling ? kept.size() : 0);
-      oldPairs.touching.assign(kept.size(), 1);
-      for (std::size_t k = 0; k < kept.size(); ++k) {
-        ++oldPairs.rowStart[std::get<0>(kept[k]) + 1];
-        oldPairs.j[k] = std::get<1>(kept[k]);
-        oldPairs.history[k] = std::get<2>(kept[k]);
-        if (withRolling) oldPairs.rollingSpring[k] = std::get<3>(kept[k]);
+void World::Impl::renumberOldList(const std::vector<std::uint32_t>& sphereTo) {
+  // Only touching pairs have any history to carry over. A pair whose ends swap order (i' > j')
+  // sees its relative displacement and rolling spring from the other side: both change sign.
+  if (oldPairs.rowStart.empty()) return;
+  const std::size_t ns = spheres.size();
+  const bool withRolling = rollingSprings();
+  std::vector<std::tuple<std::uint32_t, std::uint32_t, contact::History, Eigen::Vector3d>> kept;
+  const std::size_t rows = oldPairs.rowStart.size() - 1;
+  for (std::size_t i = 0; i < rows; ++i)
+    for (std::uint32_t p = oldPairs.rowStart[i]; p < oldPairs.rowStart[i + 1]; ++p) {
+      if (!oldPairs.touching[p]) continue;
+      std::uint32_t a = sphereTo[i], b = sphereTo[oldPairs.j[p]];
+      contact::History h = oldPairs.history[p];
+      Eigen::Vector3d rolling = withRolling ? oldPairs.rollingSpring[p] : Eigen::Vector3d::Zero();
+      if (a > b) {
+        std::swap(a, b);
+        h.spring = -h.spring;
+        rolling = -rolling;
       }
-      for (std::size_t i = 0; i < ns; ++i) oldPairs.rowStart[i + 1] += oldPairs.rowStart[i];
+      kept.emplace_back(a, b, h, rolling);
     }
-  };
-#pragma omp parallel sections num_threads(parallel() ? threads() : 1)
-  {
-#pragma omp section
-    moveBodiesAndSpheres();
-#pragma omp section
-    moveWallRows();
-#pragma omp section
-    renumberOldList();
+  std::sort(kept.begin(), kept.end(), [](const auto& x, const auto& y) {
+    return std::tie(std::get<0>(x), std::get<1>(x)) < std::tie(std::get<0>(y), std::get<1>(y));
+  });
+  oldPairs.rowStart.assign(ns + 1, 0);
+  oldPairs.j.resize(kept.size());
+  oldPairs.history.resize(kept.size());
+  oldPairs.rollingSpring.resize(withRolling ? kept.size() : 0);
+  oldPairs.touching.assign(kept.size(), 1);
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    ++oldPairs.rowStart[std::get<0>(kept[k]) + 1];
+    oldPairs.j[k] = std::get<1>(kept[k]);
+    oldPairs.history[k] = std::get<2>(kept[k]);
+    if (withRolling) oldPairs.rollingSpring[k] = std::get<3>(kept[k]);
   }
-  return true;
+  for (std::size_t i = 0; i < ns; ++i) oldPairs.rowStart[i + 1] += oldPairs.rowStart[i];
 }
 
 }  // namespace dem

@@ -350,6 +350,16 @@ struct World::Impl {
   /// list's cells (lo, cell, dims: the list's grid) and renumbers the old list in oldPairs; false
   /// if the order was already right.
   bool reorderBodies(const Eigen::Vector3d& lo, double cell, const std::array<long, 3>& dims);
+  /// reorderBodies' new order: new slot → old slot.
+  std::vector<std::uint32_t> bodiesInCellOrder(const Eigen::Vector3d& lo, double cell,
+                                               const std::array<long, 3>& dims) const;
+  /// reorderBodies' three moves, independent of each other: the bodies' and spheres' state and
+  /// numbering; the wall history rows with their spheres; the old list (oldPairs), renumbered so
+  /// that its history carries over.
+  void moveBodiesAndSpheres(const std::vector<std::uint32_t>& bodyFrom, const std::vector<std::uint32_t>& bodyTo,
+                            const std::vector<std::uint32_t>& sphereFrom);
+  void moveWallRows(const std::vector<std::uint32_t>& sphereFrom);
+  void renumberOldList(const std::vector<std::uint32_t>& sphereTo);
   std::size_t slotOfBody(std::size_t body) const;      // throws std::out_of_range
   std::size_t slotOfSphere(std::size_t sphere) const;  // throws std::out_of_range
   /// What a run of contact passes did: the steps taken, the lowest body that went non-finite or
