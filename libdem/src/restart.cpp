@@ -204,6 +204,94 @@ void dynamicState(Io& io, S& w) {
   io.vec(w.bodyId), io.vec(w.bodySlot), io.vec(w.sphereId), io.vec(w.sphereSlot), io.pod(w.rebuildsSinceSort);
 }
 
+// The format version from the file's magic, from RST3 to this build's; throws if the file is
+// not a restart file or of another version.
+int readFormatVersion(std::istream& in, const std::string& path) {
+  char magic[sizeof kMagic];
+  in.read(magic, sizeof magic);
+  if (!in || std::memcmp(magic, kMagic, kMagicStem) != 0)
+    throw std::runtime_error("restart file " + path + ": not a Repose DEM restart file (bad magic)");
+  const char version = magic[kMagicStem];
+  if (version < kOldestVersion || version > kMagic[kMagicStem] || magic[kMagicStem + 1] != '\0')
+    throw RestartFormatError("restart file " + path + ": written by another version of Repose (format " +
+                             std::string(magic + kMagicStem - 3, 4) + ", this build reads RST" + kOldestVersion +
+                             " to " + std::string(kMagic + kMagicStem - 3, 4) + "); rerun from the start");
+  return version - '0';
+}
+
+// The materials and their pair table into `world`; returns the number of materials.
+std::uint64_t readMaterials(Reader& r, World& world) {
+  const auto nm = r.pod<std::uint64_t>();
+  for (std::uint64_t a = 0; a < nm; ++a) world.addMaterial(r.pod<MaterialDef>());
+  for (std::uint64_t a = 0; a < nm; ++a)
+    for (std::uint64_t b = 0; b < nm; ++b) {
+      const PairDef p = r.pod<PairDef>();
+      if (b >= a) world.setPairProperties(static_cast<MaterialId>(a), static_cast<MaterialId>(b), p);
+    }
+  return nm;
+}
+
+// The clump types into `world` (whose Impl is `s`), of the `materials` read before; returns the
+// number of types. RST3 to RST5 held the shapes only: their types are integrated again, as their
+// writers made them, each run of one material together on the world's threads (the ids and bits
+// of one by one).
+std::uint64_t readClumpTypes(Reader& r, World& world, World::Impl& s, std::uint64_t materials) {
+  const auto nt = r.pod<std::uint64_t>();
+  std::vector<ClumpShape> integrate;
+  MaterialId integrateMaterial = 0;
+  auto integratePending = [&] {
+    if (!integrate.empty()) world.addClumpTypes(integrate, integrateMaterial);
+    integrate.clear();
+  };
+  for (std::uint64_t t = 0; t < nt; ++t) {
+    const auto material = r.pod<MaterialId>();
+    if (material >= materials)
+      throw std::runtime_error("restart file " + r.path + ": clump type " + std::to_string(t) +
+                               ": unknown material id " + std::to_string(material));
+    ClumpShape shape;
+    r.vec(shape.centres);
+    r.vec(shape.radii);
+    if (r.version < 6) {
+      if (material != integrateMaterial) integratePending();
+      integrateMaterial = material;
+      integrate.push_back(std::move(shape));
+      continue;
+    }
+    MassProperties mass;
+    massProperties(r, mass);
+    if (shape.radii.empty() || shape.radii.size() != shape.centres.size() || !(mass.volume > 0) || !(mass.mass > 0) ||
+        !(mass.principalMoments.minCoeff() > 0))
+      throw std::runtime_error("restart file " + r.path + ": clump type " + std::to_string(t) +
+                               ": corrupt shape or mass properties");
+    s.storeClumpType(shape, material, mass);
+  }
+  integratePending();
+  return nt;
+}
+
+// The list and the wall history read must fit the spheres and the walls; then the list's derived
+// parts are found again.
+void checkContacts(World::Impl& s, const std::string& path) {
+  const std::size_t nb = s.bodies.size(), ns = s.spheres.size(), np = s.pairs.j.size();
+  if (s.listValid &&
+      (s.pairs.rowStart.size() != ns + 1 || s.pairs.colStart.size() != ns + 1 || s.pairs.firstColumnRow.size() != nb ||
+       s.pairs.pairCol.size() != np || s.pairs.colResult.size() != np || s.pairs.touching.size() != np ||
+       s.pairs.reduced.size() != np || s.pairs.rollingSpring.size() != (s.rollingSprings() ? np : 0)))
+    throw std::runtime_error("restart file " + path + ": the contact list does not match the spheres");
+  if (s.listValid) {
+    s.findColumnRows();  // lastColumnRow is derived, not stored
+    // Files of earlier builds kept the last result of a contact that had ended.
+    for (std::size_t p = 0; p < np; ++p) {
+      if (s.pairs.pairCol[p] >= np)
+        throw std::runtime_error("restart file " + path + ": the contact list does not match the spheres");
+      if (!s.pairs.touching[p]) s.pairs.colResult[s.pairs.pairCol[p]] = {};
+    }
+  }
+  if (s.wallHistory.size() != ns * s.walls.size() || s.wallTouching.size() != s.wallHistory.size() ||
+      s.wallRollingSpring.size() != (s.rollingSprings() ? s.wallHistory.size() : 0))
+    throw std::runtime_error("restart file " + path + ": wall history does not match the walls");
+}
+
 }  // namespace
 
 void World::saveRestart(const std::string& path) const {
@@ -237,62 +325,16 @@ World World::loadRestart(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open restart file " + path);
   Reader r{in, path};
-  char magic[sizeof kMagic];
-  in.read(magic, sizeof magic);
-  if (!in || std::memcmp(magic, kMagic, kMagicStem) != 0)
-    throw std::runtime_error("restart file " + path + ": not a Repose DEM restart file (bad magic)");
-  const char version = magic[kMagicStem];
-  if (version < kOldestVersion || version > kMagic[kMagicStem] || magic[kMagicStem + 1] != '\0')
-    throw RestartFormatError("restart file " + path + ": written by another version of Repose (format " +
-                             std::string(magic + kMagicStem - 3, 4) + ", this build reads RST" + kOldestVersion +
-                             " to " + std::string(kMagic + kMagicStem - 3, 4) + "); rerun from the start");
-  r.version = version - '0';
+  r.version = readFormatVersion(in, path);
   World world(readDef(r));
-  const auto nm = r.pod<std::uint64_t>();
-  for (std::uint64_t a = 0; a < nm; ++a) world.addMaterial(r.pod<MaterialDef>());
-  for (std::uint64_t a = 0; a < nm; ++a)
-    for (std::uint64_t b = 0; b < nm; ++b) {
-      const PairDef p = r.pod<PairDef>();
-      if (b >= a) world.setPairProperties(static_cast<MaterialId>(a), static_cast<MaterialId>(b), p);
-    }
-  const auto nt = r.pod<std::uint64_t>();
-  // RST3 to RST5 held the shapes only: their types are integrated again, as their writers made
-  // them, each run of one material together on the world's threads (the ids and bits of one by one).
-  std::vector<ClumpShape> integrate;
-  MaterialId integrateMaterial = 0;
-  auto integratePending = [&] {
-    if (!integrate.empty()) world.addClumpTypes(integrate, integrateMaterial);
-    integrate.clear();
-  };
-  for (std::uint64_t t = 0; t < nt; ++t) {
-    const auto material = r.pod<MaterialId>();
-    if (material >= nm)
-      throw std::runtime_error("restart file " + path + ": clump type " + std::to_string(t) + ": unknown material id " +
-                               std::to_string(material));
-    ClumpShape shape;
-    r.vec(shape.centres);
-    r.vec(shape.radii);
-    if (r.version < 6) {
-      if (material != integrateMaterial) integratePending();
-      integrateMaterial = material;
-      integrate.push_back(std::move(shape));
-      continue;
-    }
-    MassProperties mass;
-    massProperties(r, mass);
-    if (shape.radii.empty() || shape.radii.size() != shape.centres.size() || !(mass.volume > 0) || !(mass.mass > 0) ||
-        !(mass.principalMoments.minCoeff() > 0))
-      throw std::runtime_error("restart file " + path + ": clump type " + std::to_string(t) +
-                               ": corrupt shape or mass properties");
-    world.impl_->storeClumpType(shape, material, mass);
-  }
-  integratePending();
+  const std::uint64_t materials = readMaterials(r, world);
+  const std::uint64_t types = readClumpTypes(r, world, *world.impl_, materials);
   Impl& s = *world.impl_;
   r.vec(s.walls);
-  std::vector<std::uint32_t> types;
-  r.vec(types);
-  for (std::uint32_t t : types) {
-    if (t >= nt) throw std::runtime_error("restart file " + path + ": body of unknown clump type");
+  std::vector<std::uint32_t> bodyTypes;
+  r.vec(bodyTypes);
+  for (std::uint32_t t : bodyTypes) {
+    if (t >= types) throw std::runtime_error("restart file " + path + ": body of unknown clump type");
     world.addClump(t, ClumpInit{});
   }
   const std::size_t nb = s.bodies.size(), ns = s.spheres.size();
@@ -309,24 +351,7 @@ World World::loadRestart(const std::string& path) {
   s.maxRadius = r.pod<double>();
   s.worstPairOverlap = r.pod<double>();
   s.worstWallOverlap = r.pod<double>();
-  const std::size_t np = s.pairs.j.size();
-  if (s.listValid &&
-      (s.pairs.rowStart.size() != ns + 1 || s.pairs.colStart.size() != ns + 1 || s.pairs.firstColumnRow.size() != nb ||
-       s.pairs.pairCol.size() != np || s.pairs.colResult.size() != np || s.pairs.touching.size() != np ||
-       s.pairs.reduced.size() != np || s.pairs.rollingSpring.size() != (s.rollingSprings() ? np : 0)))
-    throw std::runtime_error("restart file " + path + ": the contact list does not match the spheres");
-  if (s.listValid) {
-    s.findColumnRows();  // lastColumnRow is derived, not stored
-    // Files of earlier builds kept the last result of a contact that had ended.
-    for (std::size_t p = 0; p < np; ++p) {
-      if (s.pairs.pairCol[p] >= np)
-        throw std::runtime_error("restart file " + path + ": the contact list does not match the spheres");
-      if (!s.pairs.touching[p]) s.pairs.colResult[s.pairs.pairCol[p]] = {};
-    }
-  }
-  if (s.wallHistory.size() != ns * s.walls.size() || s.wallTouching.size() != s.wallHistory.size() ||
-      s.wallRollingSpring.size() != (s.rollingSprings() ? s.wallHistory.size() : 0))
-    throw std::runtime_error("restart file " + path + ": wall history does not match the walls");
+  checkContacts(s, path);
   // Old list buffers are scratch: the carried history lives in `pairs`.
   return world;
 }
