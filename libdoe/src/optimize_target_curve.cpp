@@ -47,16 +47,8 @@ Point crossing(const Plane& pl, double xa, double ya, double fa, double xb, doub
   return pl.at(xa + t * (xb - xa), ya + t * (yb - ya));
 }
 
-}  // namespace
-
-std::size_t TargetCurve::pointCount() const {
-  std::size_t n = 0;
-  for (const auto& b : branches) n += b.size();
-  return n;
-}
-
-TargetCurve targetCurve(const ResponseModel& model, double target, const std::vector<Range>& bounds,
-                        const TargetCurveOptions& o) {
+void checkTargetCurveInput(const ResponseModel& model, double target, const std::vector<Range>& bounds,
+                           const TargetCurveOptions& o) {
   const std::size_t k = model.factors.size();
   if (bounds.size() != k)
     throw std::invalid_argument("target curve: " + std::to_string(bounds.size()) + " bounds for " + std::to_string(k) +
@@ -72,6 +64,112 @@ TargetCurve targetCurve(const ResponseModel& model, double target, const std::ve
   if (o.xFactor >= k || o.yFactor >= k || o.xFactor == o.yFactor)
     throw std::invalid_argument("target curve: the two axes must be two different factors");
   if (o.grid < 3) throw std::invalid_argument("target curve: grid must have at least 3 points per axis");
+}
+
+// The model on an n × n grid of the plane, less the target: node (i, j) at (X(i), Y(j)), the
+// last node of an axis on its upper bound.
+struct Grid {
+  const Plane& pl;
+  std::size_t n;
+  double xHigh, yHigh;
+  std::vector<double> fn;  // node (i, j) at i · n + j
+
+  double X(std::size_t i) const { return i == n - 1 ? xHigh : pl.x0 + double(i) * pl.dx; }
+  double Y(std::size_t j) const { return j == n - 1 ? yHigh : pl.y0 + double(j) * pl.dy; }
+  double F(std::size_t i, std::size_t j) const { return fn[i * n + j]; }
+  bool pos(std::size_t i, std::size_t j) const { return F(i, j) >= 0; }
+};
+
+// The curve's segments, found cell by cell (marching squares): the point where it crosses each
+// grid edge, and per crossed edge the edges its segments join it to.
+struct Contour {
+  std::map<Edge, Point> points;
+  std::map<Edge, std::vector<Edge>> links;
+};
+
+Contour traceContour(const Grid& g) {
+  Contour c;
+  auto edgePoint = [&](const Edge& e) {
+    auto it = c.points.find(e);
+    if (it != c.points.end()) return;
+    const auto [dir, i, j] = e;
+    const std::size_t i2 = dir == 0 ? i + 1 : i, j2 = dir == 0 ? j : j + 1;
+    c.points.emplace(e, crossing(g.pl, g.X(i), g.Y(j), g.F(i, j), g.X(i2), g.Y(j2)));
+  };
+  auto link = [&](const Edge& a, const Edge& b) {
+    edgePoint(a);
+    edgePoint(b);
+    c.links[a].push_back(b);
+    c.links[b].push_back(a);
+  };
+  for (std::size_t i = 0; i + 1 < g.n; ++i)
+    for (std::size_t j = 0; j + 1 < g.n; ++j) {
+      // Corners c0 (i,j), c1 (i+1,j), c2 (i+1,j+1), c3 (i,j+1); edges bottom, right, top, left.
+      const bool s[4] = {g.pos(i, j), g.pos(i + 1, j), g.pos(i + 1, j + 1), g.pos(i, j + 1)};
+      const Edge e[4] = {{0, i, j}, {1, i + 1, j}, {0, i, j + 1}, {1, i, j}};
+      std::vector<int> crossed;
+      for (int m = 0; m < 4; ++m)
+        if (s[m] != s[(m + 1) % 4]) crossed.push_back(m);
+      if (crossed.size() == 2)
+        link(e[crossed[0]], e[crossed[1]]);
+      else if (crossed.size() == 4) {
+        // Saddle cell: the centre's sign says which diagonal pair of corners is joined.
+        const bool centre = g.pl.f(0.5 * (g.X(i) + g.X(i + 1)), 0.5 * (g.Y(j) + g.Y(j + 1))) >= 0;
+        if (centre == s[0]) {
+          link(e[0], e[1]);
+          link(e[2], e[3]);
+        } else {
+          link(e[3], e[0]);
+          link(e[1], e[2]);
+        }
+      }
+    }
+  return c;
+}
+
+// The segments chained into branches: open branches first, each from an end (a point on the
+// bounds), then closed loops.
+std::vector<std::vector<Point>> chainBranches(const Contour& c) {
+  std::vector<std::vector<Point>> branches;
+  std::map<Edge, bool> used;
+  auto walk = [&](const Edge& start) {
+    std::vector<Point> branch;
+    Edge cur = start;
+    branch.push_back(c.points.at(cur));
+    used[cur] = true;
+    while (true) {
+      bool moved = false;
+      for (const auto& next : c.links.at(cur))
+        if (!used[next]) {
+          cur = next;
+          used[cur] = true;
+          branch.push_back(c.points.at(cur));
+          moved = true;
+          break;
+        }
+      if (!moved) break;
+    }
+    branches.push_back(std::move(branch));
+  };
+  for (const auto& [edge, neighbours] : c.links)
+    if (neighbours.size() == 1 && !used[edge]) walk(edge);
+  for (const auto& [edge, neighbours] : c.links)
+    if (!used[edge]) walk(edge);
+  return branches;
+}
+
+}  // namespace
+
+std::size_t TargetCurve::pointCount() const {
+  std::size_t n = 0;
+  for (const auto& b : branches) n += b.size();
+  return n;
+}
+
+TargetCurve targetCurve(const ResponseModel& model, double target, const std::vector<Range>& bounds,
+                        const TargetCurveOptions& o) {
+  checkTargetCurveInput(model, target, bounds, o);
+  const std::size_t k = model.factors.size();
   Point base(k);
   for (std::size_t f = 0; f < k; ++f)
     base[f] = o.fixed.empty() ? 0.5 * (bounds[f].low + bounds[f].high) : o.fixed.at(f);
@@ -87,87 +185,18 @@ TargetCurve targetCurve(const ResponseModel& model, double target, const std::ve
                  (bx.high - bx.low) / double(n - 1),
                  by.low,
                  (by.high - by.low) / double(n - 1)};
-  auto X = [&](std::size_t i) { return i == n - 1 ? bx.high : pl.x0 + double(i) * pl.dx; };
-  auto Y = [&](std::size_t j) { return j == n - 1 ? by.high : pl.y0 + double(j) * pl.dy; };
+  Grid grid{pl, n, bx.high, by.high, std::vector<double>(n * n)};
   TargetCurve curve;
   curve.lowest = std::numeric_limits<double>::infinity();
   curve.highest = -curve.lowest;
-  std::vector<double> fn(n * n);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
-      const double y = model.predict(pl.at(X(i), Y(j)));
+      const double y = model.predict(pl.at(grid.X(i), grid.Y(j)));
       curve.lowest = std::min(curve.lowest, y);
       curve.highest = std::max(curve.highest, y);
-      fn[i * n + j] = y - target;
+      grid.fn[i * n + j] = y - target;
     }
-  auto F = [&](std::size_t i, std::size_t j) { return fn[i * n + j]; };
-  auto pos = [&](std::size_t i, std::size_t j) { return F(i, j) >= 0; };
-
-  std::map<Edge, Point> points;
-  auto edgePoint = [&](const Edge& e) {
-    auto it = points.find(e);
-    if (it != points.end()) return;
-    const auto [dir, i, j] = e;
-    const std::size_t i2 = dir == 0 ? i + 1 : i, j2 = dir == 0 ? j : j + 1;
-    points.emplace(e, crossing(pl, X(i), Y(j), F(i, j), X(i2), Y(j2)));
-  };
-  std::map<Edge, std::vector<Edge>> links;
-  auto link = [&](const Edge& a, const Edge& b) {
-    edgePoint(a);
-    edgePoint(b);
-    links[a].push_back(b);
-    links[b].push_back(a);
-  };
-  for (std::size_t i = 0; i + 1 < n; ++i)
-    for (std::size_t j = 0; j + 1 < n; ++j) {
-      // Corners c0 (i,j), c1 (i+1,j), c2 (i+1,j+1), c3 (i,j+1); edges bottom, right, top, left.
-      const bool s[4] = {pos(i, j), pos(i + 1, j), pos(i + 1, j + 1), pos(i, j + 1)};
-      const Edge e[4] = {{0, i, j}, {1, i + 1, j}, {0, i, j + 1}, {1, i, j}};
-      std::vector<int> crossed;
-      for (int m = 0; m < 4; ++m)
-        if (s[m] != s[(m + 1) % 4]) crossed.push_back(m);
-      if (crossed.size() == 2)
-        link(e[crossed[0]], e[crossed[1]]);
-      else if (crossed.size() == 4) {
-        // Saddle cell: the centre's sign says which diagonal pair of corners is joined.
-        const bool centre = pl.f(0.5 * (X(i) + X(i + 1)), 0.5 * (Y(j) + Y(j + 1))) >= 0;
-        if (centre == s[0]) {
-          link(e[0], e[1]);
-          link(e[2], e[3]);
-        } else {
-          link(e[3], e[0]);
-          link(e[1], e[2]);
-        }
-      }
-    }
-
-  // Chain the segments: open branches start at an end (a point on the bounds), then closed loops.
-  std::map<Edge, bool> used;
-  auto walk = [&](const Edge& start) {
-    std::vector<Point> branch;
-    Edge prev = start, cur = start;
-    branch.push_back(points.at(cur));
-    used[cur] = true;
-    while (true) {
-      bool moved = false;
-      for (const auto& next : links[cur])
-        if (!used[next]) {
-          prev = cur;
-          cur = next;
-          used[cur] = true;
-          branch.push_back(points.at(cur));
-          moved = true;
-          break;
-        }
-      if (!moved) break;
-    }
-    (void)prev;
-    curve.branches.push_back(std::move(branch));
-  };
-  for (const auto& [edge, neighbours] : links)
-    if (neighbours.size() == 1 && !used[edge]) walk(edge);
-  for (const auto& [edge, neighbours] : links)
-    if (!used[edge]) walk(edge);
+  curve.branches = chainBranches(traceContour(grid));
   return curve;
 }
 
