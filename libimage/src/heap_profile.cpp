@@ -60,6 +60,68 @@ struct Workspace {
   bool grayIsInput = false;  // gray then shares the caller's pixels: never write into it
 };
 
+// The base line: the given row (in the region of interest's rows), else the one found.
+BaseLine baseLine(const MeasureOptions& o, const cv::Rect& roi, const cv::Mat& filled, const cv::Mat& gray) {
+  if (!o.baseY) return findBaseLine(filled, gray);
+  BaseLine base;
+  base.y = *o.baseY - roi.y;
+  if (base.y <= 0 || base.y > gray.rows)
+    throw std::invalid_argument("base line y=" + std::to_string(*o.baseY) + " is outside the image rows " +
+                                std::to_string(roi.y + 1) + ".." + std::to_string(roi.y + gray.rows));
+  return base;
+}
+
+// A line fit refuses points that all share one x: a side that is vertical in the window.
+SideFit fitSlope(const std::vector<cv::Point2d>& points, FitMethod method, const char* side) {
+  try {
+    return fitSide(points, method);
+  } catch (const std::invalid_argument&) {
+    throw std::runtime_error(std::string("no heap found: the ") + side +
+                             " side of the shape is vertical (a box, a wall or a column, not a heap's slope)");
+  }
+}
+
+// Sides that disagree, or lines that fit their boundaries badly.
+void addFitWarnings(HeapMeasurement& r) {
+  if (std::abs(r.leftDeg - r.rightDeg) > 5)
+    r.warnings.push_back("left and right angles differ by " + formatDeg(std::abs(r.leftDeg - r.rightDeg)) +
+                         " deg (> 5 deg)");
+  if (r.left.r2 < 0.95) r.warnings.push_back("left fit R^2 = " + formatDeg(r.left.r2) + " < 0.95");
+  if (r.right.r2 < 0.95) r.warnings.push_back("right fit R^2 = " + formatDeg(r.right.r2) + " < 0.95");
+}
+
+// A heap cut off by the image border: rows of the fit window that end at it (`offLeft`,
+// `offRight`, left out of the fit), or else a heap mask that touches it.
+void addBorderWarning(HeapMeasurement& r, const cv::Mat& heap, std::size_t offLeft, std::size_t offRight) {
+  const bool touchesLeft = cv::countNonZero(heap.col(0)) > 0;
+  const bool touchesRight = cv::countNonZero(heap.col(heap.cols - 1)) > 0;
+  if (offLeft > 0 || offRight > 0) {
+    const auto rows = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " row" : " rows"); };
+    r.warnings.push_back(std::string("the heap runs off the ") +
+                         (offLeft && offRight
+                              ? "left and right image borders: " + rows(offLeft) + " and " + rows(offRight)
+                          : offLeft ? "left image border: " + rows(offLeft)
+                                    : "right image border: " + rows(offRight)) +
+                         " of the fit window end at the border and are left out of the fit; its foot and the base "
+                         "line may not be in the picture");
+  } else if (touchesLeft || touchesRight) {
+    r.warnings.push_back(std::string("heap touches the ") +
+                         (touchesLeft && touchesRight ? "left and right"
+                          : touchesLeft               ? "left"
+                                                      : "right") +
+                         " image border: the profile may be cut off");
+  }
+}
+
+// From the region of interest's coordinates to the whole image's.
+void toImageCoordinates(HeapMeasurement& r, const cv::Rect& roi) {
+  const double dx = roi.x, dy = roi.y;
+  for (auto* side : {&r.left, &r.right}) side->intercept += dy - side->slope * dx;
+  for (auto* curve : {&r.leftBoundary, &r.rightBoundary})
+    for (auto& p : *curve) p += cv::Point2d(dx, dy);
+  r.baseY += roi.y, r.apexY += roi.y, r.fitTopY += roi.y, r.fitBottomY += roi.y;
+}
+
 }  // namespace
 
 HeapMeasurement measureHeap(const cv::Mat& image, const MeasureOptions& o) {
@@ -92,15 +154,7 @@ HeapMeasurement measureHeap(const cv::Mat& image, const MeasureOptions& o) {
   closeAndFillHoles(ws.mask, kernel, ws.filled);
   emit("e-filled", ws.filled);
 
-  BaseLine base;
-  if (o.baseY) {
-    base.y = *o.baseY - roi.y;
-    if (base.y <= 0 || base.y > ws.gray.rows)
-      throw std::invalid_argument("base line y=" + std::to_string(*o.baseY) + " is outside the image rows " +
-                                  std::to_string(roi.y + 1) + ".." + std::to_string(roi.y + ws.gray.rows));
-  } else {
-    base = findBaseLine(ws.filled, ws.gray);
-  }
+  const BaseLine base = baseLine(o, roi, ws.filled, ws.gray);
   selectHeap(ws.filled, base.y, ws.mask);
   const cv::Mat& heap = ws.mask;
   emit("f-heap", heap);
@@ -119,17 +173,8 @@ HeapMeasurement measureHeap(const cv::Mat& image, const MeasureOptions& o) {
   const auto rightWindow = cropToFitWindow(bounds.right, base.y, bounds.apexY, o.fitFrom, o.fitTo);
   const auto leftPts = insideImage(leftWindow, heap.cols), rightPts = insideImage(rightWindow, heap.cols);
   if (o.onStage) o.onStage("g-profile", drawProfile(heap, bounds, r.fitTopY, r.fitBottomY));
-  // A line fit refuses points that all share one x: a side that is vertical in the window.
-  const auto fit = [&](const std::vector<cv::Point2d>& points, const char* side) {
-    try {
-      return fitSide(points, o.fit);
-    } catch (const std::invalid_argument&) {
-      throw std::runtime_error(std::string("no heap found: the ") + side +
-                               " side of the shape is vertical (a box, a wall or a column, not a heap's slope)");
-    }
-  };
-  r.left = fit(leftPts, "left");
-  r.right = fit(rightPts, "right");
+  r.left = fitSlope(leftPts, o.fit, "left");
+  r.right = fitSlope(rightPts, o.fit, "right");
   r.leftDeg = r.left.angleDeg;
   r.rightDeg = r.right.angleDeg;
   r.meanDeg = (r.leftDeg + r.rightDeg) / 2;  // the paper's ρ0: the mean of both sides
@@ -137,43 +182,13 @@ HeapMeasurement measureHeap(const cv::Mat& image, const MeasureOptions& o) {
   r.leftBoundary = bounds.left;
   r.rightBoundary = bounds.right;
 
-  if (std::abs(r.leftDeg - r.rightDeg) > 5)
-    r.warnings.push_back("left and right angles differ by " + formatDeg(std::abs(r.leftDeg - r.rightDeg)) +
-                         " deg (> 5 deg)");
-  if (r.left.r2 < 0.95) r.warnings.push_back("left fit R^2 = " + formatDeg(r.left.r2) + " < 0.95");
-  if (r.right.r2 < 0.95) r.warnings.push_back("right fit R^2 = " + formatDeg(r.right.r2) + " < 0.95");
-  const std::size_t offLeft = leftWindow.size() - leftPts.size(), offRight = rightWindow.size() - rightPts.size();
-  const bool touchesLeft = cv::countNonZero(heap.col(0)) > 0;
-  const bool touchesRight = cv::countNonZero(heap.col(heap.cols - 1)) > 0;
-  if (offLeft > 0 || offRight > 0) {
-    const auto rows = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " row" : " rows"); };
-    r.warnings.push_back(std::string("the heap runs off the ") +
-                         (offLeft && offRight
-                              ? "left and right image borders: " + rows(offLeft) + " and " + rows(offRight)
-                          : offLeft ? "left image border: " + rows(offLeft)
-                                    : "right image border: " + rows(offRight)) +
-                         " of the fit window end at the border and are left out of the fit; its foot and the base "
-                         "line may not be in the picture");
-  } else if (touchesLeft || touchesRight) {
-    r.warnings.push_back(std::string("heap touches the ") +
-                         (touchesLeft && touchesRight ? "left and right"
-                          : touchesLeft               ? "left"
-                                                      : "right") +
-                         " image border: the profile may be cut off");
-  }
+  addFitWarnings(r);
+  addBorderWarning(r, heap, leftWindow.size() - leftPts.size(), rightWindow.size() - rightPts.size());
   if (!o.baseY && !base.plateFound)
     r.warnings.push_back("no plate found: the base line is the heap's lowest row (give --base-y to set it)");
 
   if (o.onStage) o.onStage("h-fit", drawMeasurementOverlay(input, r));
-
-  // Back to full-image coordinates.
-  if (roi.x != 0 || roi.y != 0) {
-    const double dx = roi.x, dy = roi.y;
-    for (auto* side : {&r.left, &r.right}) side->intercept += dy - side->slope * dx;
-    for (auto* curve : {&r.leftBoundary, &r.rightBoundary})
-      for (auto& p : *curve) p += cv::Point2d(dx, dy);
-    r.baseY += roi.y, r.apexY += roi.y, r.fitTopY += roi.y, r.fitBottomY += roi.y;
-  }
+  if (roi.x != 0 || roi.y != 0) toImageCoordinates(r, roi);
   return r;
 }
 
