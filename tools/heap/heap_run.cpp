@@ -134,11 +134,27 @@ class HeapTest {
 
  private:
   json runStages();
+  // With --resume and a progress file in the output folder: the world of its last finished stage,
+  // whose name it returns; none for a fresh run, or, with `restartedWhy` set, a run of an older
+  // build's restart format, which starts again.
+  std::optional<std::string> resume(std::string& restartedWhy);
+  // The settled bed's height and level in the result; a warning if it stands above the cylinder.
+  void noteSettledBed();
+  // The final heap's geometric angle and, if rendered, its views' angles, into the result; a
+  // heap that cannot be measured ends the run with its final state written.
+  void measureFinalHeap();
   bool interrupted() const { return ctl_.interrupted && ctl_.interrupted->load(); }
   void report(const dem::World& world, const std::string& stage, double t, double limit) const {
     if (ctl_.progress) ctl_.progress({stage, t, limit, kePerSeed(world)});
   }
   std::unique_ptr<Scene> build(const dem::ClumpShape& seed, const SeedFactory& factory, json& fill);
+  dem::WorldDef worldDef(const SeedFactory& factory) const;
+  // Rains the seeds into the cylinder: the count fill's drawn `seeds`, or to /fill/height_mm in
+  // settled batches (returns their number, `level` the last settled level).
+  int rainFill(Scene& scene, const SeedFactory& factory, dem::MaterialId material, gsl_rng* rng,
+               const std::vector<SeedDraw>& seeds, std::optional<double>& level);
+  // result.json's /fill: what the fill made, its column and its times.
+  json fillSummary(const Scene& scene, const dem::ClumpShape& seed, double columnTop, double wallSeconds) const;
   // The fill has made every seed /fill/count allows.
   bool allSeedsUsed(const dem::World& w) const { return w.bodyCount() >= static_cast<std::size_t>(c_.fillCount); }
   dem::RunResult runToRest(dem::World& w, const std::string& label, const StageConfig& s);
@@ -170,19 +186,7 @@ class HeapTest {
 std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, const SeedFactory& factory, json& fill) {
   const auto start = std::chrono::steady_clock::now();
   const bool toHeight = c_.fillHeightMm.has_value();
-  dem::WorldDef def;
-  def.rayleighFraction = c_.timeStepFraction;
-  if (c_.timeStepS) {
-    def.timeStep = *c_.timeStepS;
-  } else if (toHeight) {
-    // Seeds are drawn while the run steps, so the step is fixed first: from the smallest sphere
-    // the truncated volume distribution allows (a count fill uses the smallest one drawn).
-    def.timeStep = c_.timeStepFraction * dem::rayleighTimeStep(factory.smallestRadius(), c_.seed.density,
-                                                               c_.seed.shearModulus, c_.seed.poisson);
-  }
-  def.contact.rolling = c_.rollingModel;
-  def.threads = ctl_.threads >= 0 ? ctl_.threads : c_.threads;
-  auto scene = std::make_unique<Scene>(Scene{dem::World(def)});
+  auto scene = std::make_unique<Scene>(Scene{dem::World(worldDef(factory))});
   auto& w = scene->world;
   const auto seedMat = w.addMaterial(c_.seed);
   const auto steelMat = w.addMaterial(c_.steel);
@@ -212,58 +216,10 @@ std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, const SeedFa
   w.addPlane({Eigen::Vector3d::Zero(), {0, 0, 1}, steelMat, Eigen::Vector3d::Zero()});
   scene->cylinder = w.addCylinder(
       {Eigen::Vector3d::Zero(), 0.5e-3 * c_.cylinderDiameterMm, scene->wallHeight, steelMat, Eigen::Vector3d::Zero()});
-  const double cylinderRadius = 0.5e-3 * c_.cylinderDiameterMm;
   std::optional<double> level;
   int batches = 0;
   if (c_.fillMethod == "rain") {
-    std::size_t taken = 0;
-    auto next = [&](SeedDraw& s) {
-      if (toHeight) {
-        if (allSeedsUsed(w)) return false;
-        s = factory.draw(w, seedMat, rng.get());
-        return true;
-      }
-      if (taken == seeds.size()) return false;
-      s = seeds[taken++];
-      return true;
-    };
-    // Filled once the seeds at rest, plus those still falling at the bed's seeds per height, reach
-    // the height; a seed counts as at rest below the factory's spawn zone and slower than 0.1 m/s.
-    const double H = toHeight ? 1e-3 * *c_.fillHeightMm : 0;
-    const double spawnZone = scene->wallHeight - 2 * factory.largestBoundingRadius();
-    auto filled = [&] {
-      if (!toHeight) return false;
-      std::vector<char> resting(w.bodyCount());
-      std::size_t n = 0;
-      for (std::size_t b = 0; b < w.bodyCount(); ++b)
-        if (w.bodyVelocity(b).norm() < 0.1 && w.bodyCentreOfMass(b).z() < spawnZone) resting[b] = 1, ++n;
-      const double h = bedLevel(w, cylinderRadius, [&](std::size_t i) { return resting[w.sphereBody(i)] != 0; });
-      // A few seeds on the floor say little about the bed's seeds per height: wait for a quarter.
-      if (n < 10 || h < 0.25 * H) return false;
-      return h * static_cast<double>(w.bodyCount()) / static_cast<double>(n) >= H;
-    };
-    const double expected = toHeight ? 0 : static_cast<double>(c_.fillCount) / c_.rainRatePerS;
-    auto step = [&](double dt) {
-      w.runUntil(
-          [&](const dem::World& world) {
-            frame(world);
-            report(world, "fill", world.time(), std::max(expected, world.time()));
-            return interrupted();
-          },
-          dt, kCheckEvery);
-      return interrupted();
-    };
-    rainSeeds(w, next, c_, scene->wallHeight, rng.get(), step, filled);
-    // A loose bed predicts too few seeds per height: once it has settled, rain again on its level
-    // until the settled level reaches the height (or the count is used up).
-    while (toHeight && !interrupted()) {
-      runToRest(w, "fill", c_.settle);
-      if (interrupted()) break;
-      ++batches;
-      level = bedLevel(w, cylinderRadius);
-      if (*level >= H || allSeedsUsed(w)) break;
-      rainSeeds(w, next, c_, scene->wallHeight, rng.get(), step, filled);
-    }
+    batches = rainFill(*scene, factory, seedMat, rng.get(), seeds, level);
     columnTop = topOfSpheres(w);
   } else if (toHeight) {
     batches = placeToHeight(w, factory, seedMat, rng.get(), scene->wallHeight, level);
@@ -275,24 +231,103 @@ std::unique_ptr<Scene> HeapTest::build(const dem::ClumpShape& seed, const SeedFa
                           " seeds of /fill/count fill the cylinder to only " + std::to_string(1e3 * *level) +
                           " mm; raise /fill/count");
   }
-  double volume = 0;
-  for (std::size_t b = 0; b < w.bodyCount(); ++b) volume += w.bodyMass(b) / c_.seed.density;
-  fill = {{"method", c_.fillMethod},
-          {"seeds", w.bodyCount()},
-          {"spheres", w.sphereCount()},
-          {"spheres_per_seed", seed.radii.size()},
-          {"mean_seed_volume_mm3", w.bodyCount() ? 1e9 * volume / static_cast<double>(w.bodyCount()) : 0.0},
-          {"column_top_mm", 1e3 * columnTop},
-          {"cylinder_wall_height_mm", 1e3 * scene->wallHeight},
-          {"wall_s", seconds(start)},
-          {"simulated_s", scene->world.time()},
-          {"steps", scene->world.stepCount()}};
+  fill = fillSummary(*scene, seed, columnTop, seconds(start));
   if (toHeight) {
     fill["height_mm"] = *c_.fillHeightMm;
     fill["batches"] = batches;
     fill["level_mm"] = level ? json(1e3 * *level) : json();
   }
   return scene;
+}
+
+dem::WorldDef HeapTest::worldDef(const SeedFactory& factory) const {
+  dem::WorldDef def;
+  def.rayleighFraction = c_.timeStepFraction;
+  if (c_.timeStepS) {
+    def.timeStep = *c_.timeStepS;
+  } else if (c_.fillHeightMm) {
+    // Seeds are drawn while the run steps, so the step is fixed first: from the smallest sphere
+    // the truncated volume distribution allows (a count fill uses the smallest one drawn).
+    def.timeStep = c_.timeStepFraction * dem::rayleighTimeStep(factory.smallestRadius(), c_.seed.density,
+                                                               c_.seed.shearModulus, c_.seed.poisson);
+  }
+  def.contact.rolling = c_.rollingModel;
+  def.threads = ctl_.threads >= 0 ? ctl_.threads : c_.threads;
+  return def;
+}
+
+int HeapTest::rainFill(Scene& scene, const SeedFactory& factory, dem::MaterialId material, gsl_rng* rng,
+                       const std::vector<SeedDraw>& seeds, std::optional<double>& level) {
+  auto& w = scene.world;
+  const bool toHeight = c_.fillHeightMm.has_value();
+  const double cylinderRadius = 0.5e-3 * c_.cylinderDiameterMm;
+  std::size_t taken = 0;
+  auto next = [&](SeedDraw& s) {
+    if (toHeight) {
+      if (allSeedsUsed(w)) return false;
+      s = factory.draw(w, material, rng);
+      return true;
+    }
+    if (taken == seeds.size()) return false;
+    s = seeds[taken++];
+    return true;
+  };
+  // Filled once the seeds at rest, plus those still falling at the bed's seeds per height, reach
+  // the height; a seed counts as at rest below the factory's spawn zone and slower than 0.1 m/s.
+  const double H = toHeight ? 1e-3 * *c_.fillHeightMm : 0;
+  const double spawnZone = scene.wallHeight - 2 * factory.largestBoundingRadius();
+  auto filled = [&] {
+    if (!toHeight) return false;
+    std::vector<char> resting(w.bodyCount());
+    std::size_t n = 0;
+    for (std::size_t b = 0; b < w.bodyCount(); ++b)
+      if (w.bodyVelocity(b).norm() < 0.1 && w.bodyCentreOfMass(b).z() < spawnZone) resting[b] = 1, ++n;
+    const double h = bedLevel(w, cylinderRadius, [&](std::size_t i) { return resting[w.sphereBody(i)] != 0; });
+    // A few seeds on the floor say little about the bed's seeds per height: wait for a quarter.
+    if (n < 10 || h < 0.25 * H) return false;
+    return h * static_cast<double>(w.bodyCount()) / static_cast<double>(n) >= H;
+  };
+  const double expected = toHeight ? 0 : static_cast<double>(c_.fillCount) / c_.rainRatePerS;
+  auto step = [&](double dt) {
+    w.runUntil(
+        [&](const dem::World& world) {
+          frame(world);
+          report(world, "fill", world.time(), std::max(expected, world.time()));
+          return interrupted();
+        },
+        dt, kCheckEvery);
+    return interrupted();
+  };
+  rainSeeds(w, next, c_, scene.wallHeight, rng, step, filled);
+  // A loose bed predicts too few seeds per height: once it has settled, rain again on its level
+  // until the settled level reaches the height (or the count is used up).
+  int batches = 0;
+  while (toHeight && !interrupted()) {
+    runToRest(w, "fill", c_.settle);
+    if (interrupted()) break;
+    ++batches;
+    level = bedLevel(w, cylinderRadius);
+    if (*level >= H || allSeedsUsed(w)) break;
+    rainSeeds(w, next, c_, scene.wallHeight, rng, step, filled);
+  }
+  return batches;
+}
+
+json HeapTest::fillSummary(const Scene& scene, const dem::ClumpShape& seed, double columnTop,
+                           double wallSeconds) const {
+  const dem::World& w = scene.world;
+  double volume = 0;
+  for (std::size_t b = 0; b < w.bodyCount(); ++b) volume += w.bodyMass(b) / c_.seed.density;
+  return {{"method", c_.fillMethod},
+          {"seeds", w.bodyCount()},
+          {"spheres", w.sphereCount()},
+          {"spheres_per_seed", seed.radii.size()},
+          {"mean_seed_volume_mm3", w.bodyCount() ? 1e9 * volume / static_cast<double>(w.bodyCount()) : 0.0},
+          {"column_top_mm", 1e3 * columnTop},
+          {"cylinder_wall_height_mm", 1e3 * scene.wallHeight},
+          {"wall_s", wallSeconds},
+          {"simulated_s", w.time()},
+          {"steps", w.stepCount()}};
 }
 
 // Steps until the seeds are at rest by `s`'s criterion (or its time limit, or an interruption),
@@ -431,30 +466,10 @@ json HeapTest::run() {
 json HeapTest::runStages() {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<std::string> order{"fill", "settle", "lift", "heap_settle"};
-  std::size_t next = 0;
-  const auto progressFile = ctl_.outDir / "progress.json";
   std::string restartedWhy;
-  if (ctl_.resume && fs::exists(progressFile)) {
-    const json p = readJsonFile(progressFile);
-    if (p.at("config_hash") != contentHash(c_.json))
-      throw HeapOutDirMismatch(ctl_.outDir.string() + ": holds a run of a different configuration; cannot resume");
-    const std::string last = p.at("result").at("stages").back().at("name");
-    try {
-      scene_ = std::make_unique<Scene>(
-          Scene{dem::World::loadRestart((ctl_.outDir / ("stage_" + last + ".restart")).string())});
-      result_ = p.at("result");
-      warnings_ = p.at("warnings").get<std::vector<std::string>>();
-      next = static_cast<std::size_t>(std::find(order.begin(), order.end(), last) - order.begin()) + 1;
-      scene_->cylinder = p.at("cylinder");
-      scene_->wallHeight = p.at("wall_height_m");
-      if (ctl_.threads >= 0) scene_->world.setThreads(ctl_.threads);
-      result_["resumed_after"] = last;
-    } catch (const dem::RestartFormatError& e) {
-      // A run interrupted under an older build: its stages cannot be continued bit for bit, so
-      // the run starts again rather than leaving the user to delete it.
-      restartedWhy = e.what();
-    }
-  }
+  std::size_t next = 0;
+  if (const std::optional<std::string> last = resume(restartedWhy))
+    next = static_cast<std::size_t>(std::find(order.begin(), order.end(), *last) - order.begin()) + 1;
   // A fresh run makes its seed and checks the time step it will give before writing anything.
   std::optional<dem::ClumpShape> seed;
   std::optional<SeedFactory> factory;
@@ -484,12 +499,7 @@ json HeapTest::runStages() {
   for (; next < order.size(); ++next) {
     if (order[next] == "settle") {
       finishStage(restStage("settle", c_.settle));
-      const double bed = topOfSpheres(scene_->world);
-      result_["bed_height_mm"] = 1e3 * bed;
-      result_["bed_level_mm"] = 1e3 * bedLevel(scene_->world, 0.5e-3 * c_.cylinderDiameterMm);
-      if (bed > 1e-3 * c_.cylinderHeightMm)
-        warnings_.push_back("the settled bed (" + std::to_string(1e3 * bed) + " mm) is higher than the cylinder (" +
-                            std::to_string(c_.cylinderHeightMm) + " mm): fewer seeds would fill it");
+      noteSettledBed();
     } else if (order[next] == "lift") {
       finishStage(liftStage());
     } else {
@@ -497,6 +507,55 @@ json HeapTest::runStages() {
     }
   }
 
+  auto& w = scene_->world;
+  measureFinalHeap();
+  result_["spheres"] = w.sphereCount();
+  result_["seeds"] = w.bodyCount();
+  result_["simulated_s"] = w.time();
+  result_["steps"] = w.stepCount();
+  result_["wall_s"] = result_.value("wall_s", 0.0) + seconds(start);
+  dem::writeSpheresCsv(w, (ctl_.outDir / "final_state.csv").string());
+  dem::VtkSeries(ctl_.outDir.string(), "final", 1e-3 * c_.plateSizeMm).write(w);
+  writeResult(true);
+  removeInterruptedState();
+  return result_;
+}
+
+std::optional<std::string> HeapTest::resume(std::string& restartedWhy) {
+  const auto progressFile = ctl_.outDir / "progress.json";
+  if (!ctl_.resume || !fs::exists(progressFile)) return std::nullopt;
+  const json p = readJsonFile(progressFile);
+  if (p.at("config_hash") != contentHash(c_.json))
+    throw HeapOutDirMismatch(ctl_.outDir.string() + ": holds a run of a different configuration; cannot resume");
+  const std::string last = p.at("result").at("stages").back().at("name");
+  try {
+    scene_ = std::make_unique<Scene>(
+        Scene{dem::World::loadRestart((ctl_.outDir / ("stage_" + last + ".restart")).string())});
+    result_ = p.at("result");
+    warnings_ = p.at("warnings").get<std::vector<std::string>>();
+    scene_->cylinder = p.at("cylinder");
+    scene_->wallHeight = p.at("wall_height_m");
+    if (ctl_.threads >= 0) scene_->world.setThreads(ctl_.threads);
+    result_["resumed_after"] = last;
+    return last;
+  } catch (const dem::RestartFormatError& e) {
+    // A run interrupted under an older build: its stages cannot be continued bit for bit, so
+    // the run starts again rather than leaving the user to delete it.
+    restartedWhy = e.what();
+    return std::nullopt;
+  }
+}
+
+void HeapTest::noteSettledBed() {
+  const double bed = topOfSpheres(scene_->world);
+  result_["bed_height_mm"] = 1e3 * bed;
+  result_["bed_level_mm"] = 1e3 * bedLevel(scene_->world, 0.5e-3 * c_.cylinderDiameterMm);
+  if (bed > 1e-3 * c_.cylinderHeightMm)
+    warnings_.push_back("the settled bed (" + std::to_string(1e3 * bed) + " mm) is higher than the cylinder (" +
+                        std::to_string(c_.cylinderHeightMm) + " mm): fewer seeds would fill it");
+}
+
+void HeapTest::measureFinalHeap() {
   auto& w = scene_->world;
   std::vector<Eigen::Vector3d> centres(w.sphereCount());
   std::vector<double> radii(w.sphereCount());
@@ -532,16 +591,6 @@ json HeapTest::runStages() {
     result_["image"] = renderAndMeasure(centres, radii, c_, ctl_.outDir, warnings_);
   else if (c_.render)
     warnings_.push_back("/output/render is true but /output/views_deg is empty: no view was rendered");
-  result_["spheres"] = w.sphereCount();
-  result_["seeds"] = w.bodyCount();
-  result_["simulated_s"] = w.time();
-  result_["steps"] = w.stepCount();
-  result_["wall_s"] = result_.value("wall_s", 0.0) + seconds(start);
-  dem::writeSpheresCsv(w, (ctl_.outDir / "final_state.csv").string());
-  dem::VtkSeries(ctl_.outDir.string(), "final", 1e-3 * c_.plateSizeMm).write(w);
-  writeResult(true);
-  removeInterruptedState();
-  return result_;
 }
 
 }  // namespace
