@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.h"
+#include "repose/dem/atomic_file.h"
 #include "world_impl.h"
 
 namespace repose::dem {
@@ -204,42 +204,9 @@ void dynamicState(Io& io, S& w) {
   io.vec(w.bodyId), io.vec(w.bodySlot), io.vec(w.sphereId), io.vec(w.sphereSlot), io.pod(w.rebuildsSinceSort);
 }
 
-}  // namespace
-
-void World::saveRestart(const std::string& path) const {
-  const Impl& s = *impl_;
-  writeFileAtomically(
-      path,
-      [&s](std::ostream& out) {
-        Writer w{out};
-        out.write(kMagic, sizeof kMagic);
-        writeDef(w, s.def);
-        const std::size_t nm = s.materials.size();
-        w.pod<std::uint64_t>(nm);
-        for (std::size_t a = 0; a < nm; ++a) w.pod(s.materials.material(static_cast<MaterialId>(a)));
-        for (std::size_t a = 0; a < nm; ++a)
-          for (std::size_t b = 0; b < nm; ++b)
-            w.pod(s.materials.pairDef(static_cast<MaterialId>(a), static_cast<MaterialId>(b)));
-        w.pod<std::uint64_t>(s.types.size());
-        for (const ClumpType& t : s.types) {
-          w.pod(t.material);
-          w.vec(t.shape.centres);
-          w.vec(t.shape.radii);
-          massProperties(w, t.mass);
-        }
-        w.vec(s.walls);
-        w.vec(s.bodies.type);
-        dynamicState(w, s);
-        w.pod(s.wallStride), w.pod(s.dt), w.pod(s.time), w.pod(s.steps), w.pod(s.forcesValid), w.pod(s.listValid);
-        w.pod(s.skin), w.pod(s.maxRadius), w.pod(s.worstPairOverlap), w.pod(s.worstWallOverlap);
-      },
-      true);
-}
-
-World World::loadRestart(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open restart file " + path);
-  Reader r{in, path};
+// The format version from the file's magic, from RST3 to this build's; throws if the file is
+// not a restart file or of another version.
+int readFormatVersion(std::istream& in, const std::string& path) {
   char magic[sizeof kMagic];
   in.read(magic, sizeof magic);
   if (!in || std::memcmp(magic, kMagic, kMagicStem) != 0)
@@ -249,8 +216,11 @@ World World::loadRestart(const std::string& path) {
     throw RestartFormatError("restart file " + path + ": written by another version of Repose (format " +
                              std::string(magic + kMagicStem - 3, 4) + ", this build reads RST" + kOldestVersion +
                              " to " + std::string(kMagic + kMagicStem - 3, 4) + "); rerun from the start");
-  r.version = version - '0';
-  World world(readDef(r));
+  return version - '0';
+}
+
+// The materials and their pair table into `world`; returns the number of materials.
+std::uint64_t readMaterials(Reader& r, World& world) {
   const auto nm = r.pod<std::uint64_t>();
   for (std::uint64_t a = 0; a < nm; ++a) world.addMaterial(r.pod<MaterialDef>());
   for (std::uint64_t a = 0; a < nm; ++a)
@@ -258,9 +228,15 @@ World World::loadRestart(const std::string& path) {
       const PairDef p = r.pod<PairDef>();
       if (b >= a) world.setPairProperties(static_cast<MaterialId>(a), static_cast<MaterialId>(b), p);
     }
+  return nm;
+}
+
+// The clump types into `world` (whose Impl is `s`), of the `materials` read before; returns the
+// number of types. RST3 to RST5 held the shapes only: their types are integrated again, as their
+// writers made them, each run of one material together on the world's threads (the ids and bits
+// of one by one).
+std::uint64_t readClumpTypes(Reader& r, World& world, World::Impl& s, std::uint64_t materials) {
   const auto nt = r.pod<std::uint64_t>();
-  // RST3 to RST5 held the shapes only: their types are integrated again, as their writers made
-  // them, each run of one material together on the world's threads (the ids and bits of one by one).
   std::vector<ClumpShape> integrate;
   MaterialId integrateMaterial = 0;
   auto integratePending = [&] {
@@ -269,9 +245,9 @@ World World::loadRestart(const std::string& path) {
   };
   for (std::uint64_t t = 0; t < nt; ++t) {
     const auto material = r.pod<MaterialId>();
-    if (material >= nm)
-      throw std::runtime_error("restart file " + path + ": clump type " + std::to_string(t) + ": unknown material id " +
-                               std::to_string(material));
+    if (material >= materials)
+      throw std::runtime_error("restart file " + r.path + ": clump type " + std::to_string(t) +
+                               ": unknown material id " + std::to_string(material));
     ClumpShape shape;
     r.vec(shape.centres);
     r.vec(shape.radii);
@@ -285,34 +261,18 @@ World World::loadRestart(const std::string& path) {
     massProperties(r, mass);
     if (shape.radii.empty() || shape.radii.size() != shape.centres.size() || !(mass.volume > 0) || !(mass.mass > 0) ||
         !(mass.principalMoments.minCoeff() > 0))
-      throw std::runtime_error("restart file " + path + ": clump type " + std::to_string(t) +
+      throw std::runtime_error("restart file " + r.path + ": clump type " + std::to_string(t) +
                                ": corrupt shape or mass properties");
-    world.impl_->storeClumpType(shape, material, mass);
+    s.storeClumpType(shape, material, mass);
   }
   integratePending();
-  Impl& s = *world.impl_;
-  r.vec(s.walls);
-  std::vector<std::uint32_t> types;
-  r.vec(types);
-  for (std::uint32_t t : types) {
-    if (t >= nt) throw std::runtime_error("restart file " + path + ": body of unknown clump type");
-    world.addClump(t, ClumpInit{});
-  }
-  const std::size_t nb = s.bodies.size(), ns = s.spheres.size();
-  dynamicState(r, s);
-  if (s.bodies.x.size() != nb || s.spheres.x.size() != ns)
-    throw std::runtime_error("restart file " + path + ": state arrays do not match the bodies");
-  s.wallStride = r.pod<std::size_t>();
-  s.dt = r.pod<double>();
-  s.time = r.pod<double>();
-  s.steps = r.pod<std::int64_t>();
-  s.forcesValid = r.pod<bool>();
-  s.listValid = r.pod<bool>();
-  s.skin = r.pod<double>();
-  s.maxRadius = r.pod<double>();
-  s.worstPairOverlap = r.pod<double>();
-  s.worstWallOverlap = r.pod<double>();
-  const std::size_t np = s.pairs.j.size();
+  return nt;
+}
+
+// The list and the wall history read must fit the spheres and the walls; then the list's derived
+// parts are found again.
+void checkContacts(World::Impl& s, const std::string& path) {
+  const std::size_t nb = s.bodies.size(), ns = s.spheres.size(), np = s.pairs.j.size();
   if (s.listValid &&
       (s.pairs.rowStart.size() != ns + 1 || s.pairs.colStart.size() != ns + 1 || s.pairs.firstColumnRow.size() != nb ||
        s.pairs.pairCol.size() != np || s.pairs.colResult.size() != np || s.pairs.touching.size() != np ||
@@ -330,6 +290,68 @@ World World::loadRestart(const std::string& path) {
   if (s.wallHistory.size() != ns * s.walls.size() || s.wallTouching.size() != s.wallHistory.size() ||
       s.wallRollingSpring.size() != (s.rollingSprings() ? s.wallHistory.size() : 0))
     throw std::runtime_error("restart file " + path + ": wall history does not match the walls");
+}
+
+}  // namespace
+
+void World::saveRestart(const std::string& path) const {
+  const Impl& s = *impl_;
+  writeFileAtomically(path, [&s](std::ostream& out) {
+    Writer w{out};
+    out.write(kMagic, sizeof kMagic);
+    writeDef(w, s.def);
+    const std::size_t nm = s.materials.size();
+    w.pod<std::uint64_t>(nm);
+    for (std::size_t a = 0; a < nm; ++a) w.pod(s.materials.material(static_cast<MaterialId>(a)));
+    for (std::size_t a = 0; a < nm; ++a)
+      for (std::size_t b = 0; b < nm; ++b)
+        w.pod(s.materials.pairDef(static_cast<MaterialId>(a), static_cast<MaterialId>(b)));
+    w.pod<std::uint64_t>(s.types.size());
+    for (const ClumpType& t : s.types) {
+      w.pod(t.material);
+      w.vec(t.shape.centres);
+      w.vec(t.shape.radii);
+      massProperties(w, t.mass);
+    }
+    w.vec(s.walls);
+    w.vec(s.bodies.type);
+    dynamicState(w, s);
+    w.pod(s.wallStride), w.pod(s.dt), w.pod(s.time), w.pod(s.steps), w.pod(s.forcesValid), w.pod(s.listValid);
+    w.pod(s.skin), w.pod(s.maxRadius), w.pod(s.worstPairOverlap), w.pod(s.worstWallOverlap);
+  });
+}
+
+World World::loadRestart(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open restart file " + path);
+  Reader r{in, path};
+  r.version = readFormatVersion(in, path);
+  World world(readDef(r));
+  const std::uint64_t materials = readMaterials(r, world);
+  const std::uint64_t types = readClumpTypes(r, world, *world.impl_, materials);
+  Impl& s = *world.impl_;
+  r.vec(s.walls);
+  std::vector<std::uint32_t> bodyTypes;
+  r.vec(bodyTypes);
+  for (std::uint32_t t : bodyTypes) {
+    if (t >= types) throw std::runtime_error("restart file " + path + ": body of unknown clump type");
+    world.addClump(t, ClumpInit{});
+  }
+  const std::size_t nb = s.bodies.size(), ns = s.spheres.size();
+  dynamicState(r, s);
+  if (s.bodies.x.size() != nb || s.spheres.x.size() != ns)
+    throw std::runtime_error("restart file " + path + ": state arrays do not match the bodies");
+  s.wallStride = r.pod<std::size_t>();
+  s.dt = r.pod<double>();
+  s.time = r.pod<double>();
+  s.steps = r.pod<std::int64_t>();
+  s.forcesValid = r.pod<bool>();
+  s.listValid = r.pod<bool>();
+  s.skin = r.pod<double>();
+  s.maxRadius = r.pod<double>();
+  s.worstPairOverlap = r.pod<double>();
+  s.worstWallOverlap = r.pod<double>();
+  checkContacts(s, path);
   // Old list buffers are scratch: the carried history lives in `pairs`.
   return world;
 }
