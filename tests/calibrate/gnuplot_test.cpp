@@ -42,3 +42,20 @@ TEST_CASE("gnuplot: a hostile label and output folder make a plot and run nothin
     CHECK_MESSAGE(e.path().filename().string().rfind("PWNED", 0) != 0, e.path());
   fs::remove_all(root);
 }
+
+TEST_CASE("gnuplot: a plot that cannot take its name says why and leaves no temporary") {
+  if (repose::cli::gnuplotPngTerminal().empty()) {
+    MESSAGE("skipped: gnuplot with a PNG terminal is not installed");
+    return;
+  }
+  const fs::path dir = fs::temp_directory_path() / ("repose-gnuplot-rename-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "plot.png" / "inside");  // a folder that is not empty holds the name
+  std::string error;
+  CHECK_FALSE(repose::cli::renderGnuplot("plot x\n", dir / "plot.png", error, 200, 150));
+  CHECK(error.find("cannot rename") != std::string::npos);
+  CHECK(error.find("plot.png") != std::string::npos);
+  for (const auto& e : fs::directory_iterator(dir))
+    CHECK_MESSAGE(e.path().filename().string().find(".tmp") == std::string::npos, e.path());
+  fs::remove_all(dir);
+}

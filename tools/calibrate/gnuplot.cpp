@@ -1,5 +1,9 @@
 #include "gnuplot.h"
 
+#include <unistd.h>
+
+#include <system_error>
+
 #include "atomic_file.h"
 #include "process.h"
 
@@ -30,7 +34,9 @@ bool renderGnuplot(const std::string& script, const fs::path& png, std::string& 
     return false;
   }
   // Into a temporary name, renamed when gnuplot succeeded: no half-written image is left.
-  const fs::path tmp = png.string() + ".tmp.png", scriptFile = png.string() + ".gp";
+  // The temporary is unique per process, as the atomic writer's, so two reports written into one
+  // folder at once do not meet.
+  const fs::path tmp = png.string() + ".tmp-" + std::to_string(::getpid()) + ".png", scriptFile = png.string() + ".gp";
   const std::string full = "set terminal " + terminal + " size " + std::to_string(width) + "," +
                            std::to_string(height) + (terminal == "pngcairo" ? " font 'Sans,10'" : "") +
                            "\nset output " + gnuplotQuote(tmp.string()) + "\n" + script + "\nset output\n";
@@ -40,7 +46,13 @@ bool renderGnuplot(const std::string& script, const fs::path& png, std::string& 
     error = "gnuplot failed on " + scriptFile.string() + ": " + run.output.substr(0, 300);
     return false;
   }
-  fs::rename(tmp, png);
+  std::error_code ec;
+  fs::rename(tmp, png, ec);
+  if (ec) {
+    error = "cannot rename " + tmp.string() + " to " + png.string() + ": " + ec.message();
+    fs::remove(tmp, ec);
+    return false;
+  }
   return true;
 }
 
