@@ -43,8 +43,7 @@ class Checker {
 
   std::size_t factorIndex(const std::string& pointer, const json& name) const {
     if (name.is_string())
-      for (std::size_t i = 0; i < c_.factors.size(); ++i)
-        if (c_.factors[i].factor.name == name.get<std::string>()) return i;
+      if (const auto i = c_.factorIndex(name.get<std::string>())) return *i;
     bad(pointer, name.dump() + " names no factor");
   }
 
@@ -97,12 +96,6 @@ class Checker {
     }
   }
 
-  std::vector<double> centres() const {
-    std::vector<double> v;
-    for (const auto& f : c_.factors) v.push_back(f.factor.centre());
-    return v;
-  }
-
   std::string describe(const std::vector<double>& values) const {
     std::string s;
     for (std::size_t i = 0; i < values.size(); ++i)
@@ -140,7 +133,7 @@ class Checker {
       simulateConfig(withOne(i, f.low), c_.baseSeed, p + "/low", key + " = " + json(f.low).dump());
       simulateConfig(withOne(i, f.high), c_.baseSeed, p + "/high", key + " = " + json(f.high).dump());
     }
-    const auto centre = centres();
+    const auto centre = c_.centres();
     simulate(centre, c_.baseSeed, "/factors", "the centre of the factor box (" + describe(centre) + ")");
     if (c_.factors.size() > kMaxCornerFactors) return;
     for (std::size_t mask = 0; mask < (std::size_t{1} << c_.factors.size()); ++mask) {
@@ -189,7 +182,7 @@ class Checker {
         bad("/screening/significant", "is given only with \"skip\": true (screening finds the significant factors)");
       screening.runs = count("/screening/runs", 1, 1'000);
       try {
-        screeningDesign(factorsOf(), screening.runs, 0);
+        screeningDesign(c_.designFactors(), screening.runs, 0);
       } catch (const std::exception& e) {
         bad("/screening/runs", e.what());
       }
@@ -215,9 +208,7 @@ class Checker {
     if (!closest.is_object()) bad("/solve/closest_to", "must be an object {factor: value}");
     for (auto it = closest.begin(); it != closest.end(); ++it) {
       const std::string p = "/solve/closest_to/" + it.key();
-      const bool known = std::any_of(c_.factors.begin(), c_.factors.end(),
-                                     [&](const CalibrationFactor& f) { return f.factor.name == it.key(); });
-      if (!known) bad(p, "names no factor");
+      if (!c_.factorIndex(it.key())) bad(p, "names no factor");
       if (!it.value().is_number()) bad(p, "must be a number");
       c_.solve.closestTo[it.key()] = number(p, it.value());
     }
@@ -238,12 +229,6 @@ class Checker {
   }
 
  private:
-  std::vector<doe::Factor> factorsOf() const {
-    std::vector<doe::Factor> f;
-    for (const auto& cf : c_.factors) f.push_back(cf.factor);
-    return f;
-  }
-
   void surfaceRanges(const json& ranges) const {
     if (!ranges.is_object()) bad("/surface/ranges", "must be an object {factor: [low, high]}");
     auto& box = c_.surface.ranges.emplace();
@@ -266,7 +251,7 @@ class Checker {
         bad("/surface/ranges", "no range for factor " + name +
                                    (screeningSkipped ? std::string(" (it is significant)")
                                                      : std::string(" (screening may find any factor significant)")));
-      auto point = centres();
+      auto point = c_.centres();
       for (const double end : box.at(name)) {
         point[i] = end;
         simulate(point, c_.baseSeed, "/surface/ranges/" + name, c_.factors[i].key + " = " + json(end).dump());
@@ -310,7 +295,7 @@ class Checker {
       return;
     }
     if (!point.is_object()) bad("/verification/point", "must be an object {factor: value}");
-    auto values = centres();
+    auto values = c_.centres();
     for (auto it = point.begin(); it != point.end(); ++it) {
       const double value = number("/verification/point/" + it.key(), it.value());
       values[factorIndex("/verification/point", it.key())] = value;

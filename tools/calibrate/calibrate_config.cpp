@@ -161,6 +161,24 @@ CalibrateConfig loadCalibrateConfig(const fs::path& file) {
   return c;
 }
 
+std::vector<doe::Factor> CalibrateConfig::designFactors() const {
+  std::vector<doe::Factor> f;
+  for (const auto& cf : factors) f.push_back(cf.factor);
+  return f;
+}
+
+std::vector<double> CalibrateConfig::centres() const {
+  std::vector<double> v;
+  for (const auto& cf : factors) v.push_back(cf.factor.centre());
+  return v;
+}
+
+std::optional<std::size_t> CalibrateConfig::factorIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < factors.size(); ++i)
+    if (factors[i].factor.name == name) return i;
+  return std::nullopt;
+}
+
 json pointConfig(const CalibrateConfig& config, const std::vector<double>& factorValues, unsigned seed) {
   json p = config.simulation;
   for (std::size_t i = 0; i < config.factors.size(); ++i)

@@ -38,6 +38,10 @@ struct CalibrateConfig {
   ExecutorOptions executor;   ///< as the config gives it; the command line may override it
   bool stopOnFailure = true;  ///< "on_failure": "stop" | "continue"
   nlohmann::json json;        ///< the whole config after defaults, for the report
+
+  std::vector<doe::Factor> designFactors() const;  ///< each factor's name and screening box, in order
+  std::vector<double> centres() const;             ///< each factor at the centre of its box
+  std::optional<std::size_t> factorIndex(const std::string& name) const;  ///< the factor of that name
 };
 
 /// Reads and checks a calibrate config; errors name the file and the key by JSON pointer.

@@ -165,22 +165,9 @@ class Calibration {
     return d;
   }
 
-  std::vector<doe::Factor> factors() const {
-    std::vector<doe::Factor> f;
-    for (const auto& cf : c_.factors) f.push_back(cf.factor);
-    return f;
-  }
-
-  std::vector<double> centres() const {
-    std::vector<double> v;
-    for (const auto& cf : c_.factors) v.push_back(cf.factor.centre());
-    return v;
-  }
-
   // Factor names were checked at load (calibrate_checks.cpp).
   std::size_t factorIndex(const std::string& name) const {
-    for (std::size_t i = 0; i < c_.factors.size(); ++i)
-      if (c_.factors[i].factor.name == name) return i;
+    if (const auto i = c_.factorIndex(name)) return *i;
     throw std::logic_error("no factor named '" + name + "'");
   }
 
@@ -203,11 +190,11 @@ class Calibration {
       report_["screening"] = {{"skipped", true}, {"significant", namesOf(s.significant)}};
       return s.significant;
     }
-    const auto design = screeningDesign(factors(), s.runs, s.centrePoints);
+    const auto design = screeningDesign(c_.designFactors(), s.runs, s.centrePoints);
     const auto runs = runDesign("screening", s.replicates, design, design);
     if (!runs) return std::nullopt;
-    const auto a = analyzeScreening(factors(), runs->runRows, runs->runValues, s.alpha);
-    report_["screening"] = {{"design", designJson(factors(), runs->points, c_.response)},
+    const auto a = analyzeScreening(c_.designFactors(), runs->runRows, runs->runValues, s.alpha);
+    report_["screening"] = {{"design", designJson(c_.designFactors(), runs->points, c_.response)},
                             {"analysis", analysisJson(a.analysis)},
                             {"alpha", s.alpha},
                             {"significant", namesOf(a.significant)}};
@@ -228,7 +215,7 @@ class Calibration {
       report_["ascent"] = {{"skipped", true}};
       return box;
     }
-    const auto path = ascentPath(factors(), significant, c_.ascent.steps);
+    const auto path = ascentPath(c_.designFactors(), significant, c_.ascent.steps);
     const auto runs = runDesign("ascent", c_.ascent.replicates, path, path);
     if (!runs) return std::nullopt;
     std::vector<double> means;
@@ -237,17 +224,17 @@ class Calibration {
     std::size_t best = 0;  // the chosen point's index in the full path
     for (std::size_t i = 0; i < path.size(); ++i)
       if (runs->indexOfPoint[i] == choice.best) best = i;
-    report_["ascent"] = {{"design", designJson(factors(), runs->points, c_.response)},
+    report_["ascent"] = {{"design", designJson(c_.designFactors(), runs->points, c_.response)},
                          {"relative_error_pct", choice.relativeErrorPct},
                          {"best_step", best + 1}};
     path_ = path;
-    return surfaceFactors(factors(), significant, path, best);
+    return surfaceFactors(c_.designFactors(), significant, path, best);
   }
 
   std::optional<std::vector<double>> surface(const std::vector<std::size_t>& significant,
                                              const std::vector<doe::Factor>& box) {
     const auto& s = c_.surface;
-    std::vector<double> chosen = centres();
+    std::vector<double> chosen = c_.centres();
     if (s.skip) {
       for (const auto& [name, value] : c_.verification.point) chosen[factorIndex(name)] = value;
       report_["surface"] = {{"skipped", true}};
@@ -256,7 +243,7 @@ class Calibration {
     auto local = surfaceDesign(box, s.design, s.centrePoints);
     doe::Matrix full;
     for (auto& row : local) {
-      auto values = centres();
+      auto values = c_.centres();
       for (std::size_t k = 0; k < significant.size(); ++k)
         values[significant[k]] = row[k] = onPath(significant[k], row[k]);
       full.push_back(values);
