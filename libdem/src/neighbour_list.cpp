@@ -95,7 +95,8 @@ void World::Impl::buildList() {
       for (std::uint32_t k = ranges[r][0]; k < ranges[r][1]; ++k) {
         const std::uint32_t j = cellSphere[k];
         const double cut = ri + spheres.r[j];
-        const bool partner = (j > i) & (spheres.body[j] != bi) & ((spheres.x[j] - xi).squaredNorm() < cut * cut);
+        const bool near = (spheres.x[j] - xi).squaredNorm() < cut * cut;
+        const bool partner = (j > i) & (spheres.body[j] != bi) & near;  // `&`: no branch in the inner loop
         out[kept] = j;
         kept += partner;
       }
