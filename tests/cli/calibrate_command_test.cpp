@@ -89,7 +89,9 @@ TEST_CASE("calibrate: kill -9 and rerun finishes without redoing finished runs")
   REQUIRE_MESSAGE(r.exitCode == 0, r.err);
   const auto after = finishedRuns(work);
   CHECK(after.size() == 5);
-  for (const auto& [hash, mtime] : before) {
+  for (const auto& run : before) {
+    const auto& hash = run.first;  // not a structured binding: clang 14 cannot capture one
+    const auto& mtime = run.second;
     REQUIRE(after.count(hash) == 1);
     CHECK_MESSAGE(after.at(hash) == mtime, "run " << hash << " was recomputed");
   }

@@ -112,7 +112,9 @@ TEST_CASE(
   REQUIRE_MESSAGE(std::system(rerun.c_str()) == 0, readWhole(dir / "err2.txt"));
   const auto after = finishedRuns(work);
   CHECK(after.size() == 5);
-  for (const auto& [hash, mtime] : before) {
+  for (const auto& run : before) {
+    const auto& hash = run.first;  // not a structured binding: clang 14 cannot capture one
+    const auto& mtime = run.second;
     REQUIRE(after.count(hash) == 1);
     CHECK_MESSAGE(after.at(hash) == mtime, "run " << hash << " was recomputed");
   }

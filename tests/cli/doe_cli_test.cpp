@@ -379,7 +379,9 @@ TEST_CASE("repose optimize refuses non-finite targets, goals and bounds as usage
       {"--goal range=10:inf", "--goal range=10:inf: 'inf' is not a finite number"},
       {"--target 20 --bounds A=-inf:inf", "--bounds A=-inf:inf: '-inf' is not a finite number"},
   };
-  for (const auto& [args, message] : cases) {
+  for (const auto& c : cases) {
+    const auto& args = c.first;  // not a structured binding: clang 14 cannot capture one
+    const auto& message = c.second;
     CAPTURE(args);
     const auto r = runRepose("optimize " + model + " " + args);
     CHECK(r.exitCode == 2);
@@ -433,7 +435,9 @@ TEST_CASE("repose design refuses a design beyond its stated maximum as a usage e
        "design steepest: a step path has 4000000000 runs; a design has at most 1000000"},
       {"ff -k 30", "-k 30: -k names at most 26 factors (A to Z); name more with --factors"},
   };
-  for (const auto& [args, message] : cases) {
+  for (const auto& c : cases) {
+    const auto& args = c.first;  // not a structured binding: clang 14 cannot capture one
+    const auto& message = c.second;
     CAPTURE(args);
     const auto r = runRepose("design " + args);
     CHECK(r.exitCode == 2);
@@ -450,7 +454,9 @@ TEST_CASE("repose design: factor names are distinct names, and -k agrees with --
       {"ccd -k 2 --factors 'A B'", "--factors: 'A B' is not a name (a letter, then letters, digits or _)"},
       {"ff --factors A,2B", "--factors: '2B' is not a name (a letter, then letters, digits or _)"},
   };
-  for (const auto& [args, message] : cases) {
+  for (const auto& c : cases) {
+    const auto& args = c.first;  // not a structured binding: clang 14 cannot capture one
+    const auto& message = c.second;
     CAPTURE(args);
     const auto r = runRepose("design " + args);
     CHECK(r.exitCode == 2);

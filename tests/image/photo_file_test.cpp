@@ -240,7 +240,9 @@ TEST_CASE("photo file: PNG and JPEG decode to the pixels cv::imdecode gives, EXI
       {"bgr.jpg", encoded(bgr, ".jpg")},
       {"gray.jpg", encoded(gray, ".jpg")},
       {"progressive.jpg", encoded(bgr, ".jpg", {cv::IMWRITE_JPEG_PROGRESSIVE, 1})}};
-  for (const auto& [name, bytes] : files) {
+  for (const auto& file : files) {
+    const std::string& name = file.first;  // not a structured binding: clang 14 cannot capture one
+    const std::vector<unsigned char>& bytes = file.second;
     CAPTURE(name);
     writeBytes(dir / name, bytes, bytes.size());
     const cv::Mat mine = image::readPhoto(dir / name), theirs = cv::imdecode(bytes, cv::IMREAD_COLOR);

@@ -159,7 +159,8 @@ TEST_CASE("material: K_U agrees with an AGM evaluation, the elongated limit and 
   const double docTable[][2] = {{0, 1.3513},   {0.1, 1.3483}, {0.2, 1.3391},  {0.3, 1.3232},
                                 {0.4, 1.2997}, {0.5, 1.2670}, {0.6, 1.2222},  {0.7, 1.1602},
                                 {0.8, 1.0700}, {0.9, 0.9188}, {0.95, 0.7799}, {0.99, 0.5188}};
-  for (const auto& [c, ku] : docTable) {
+  for (const auto& row : docTable) {
+    const double c = row[0], ku = row[1];  // not a structured binding: clang 14 cannot capture one
     CAPTURE(c);
     const double independent = c == 0 ? std::pow(std::numbers::pi / 2, 2.0 / 3.0) : agmKu(c);
     CHECK(std::abs(ku - independent) <= 0.5e-4 + 1e-12);

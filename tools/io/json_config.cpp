@@ -142,7 +142,8 @@ void requireKnownKeys(const nlohmann::json& object, const nlohmann::json::json_p
                       std::initializer_list<const char*> allowed, const std::filesystem::path& file) {
   const std::string at = where.empty() ? std::string("the top level") : where.to_string();
   if (!object.is_object()) throw std::runtime_error(file.string() + ": " + at + " must be an object");
-  for (const auto& [key, value] : object.items()) {
+  for (const auto& item : object.items()) {
+    const std::string& key = item.key();  // not a structured binding: clang 14 cannot capture one
     const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });
     if (known) continue;
     std::string list;
