@@ -14,6 +14,7 @@
 // Plain argument parsing: this is a benchmark driver, not a repose subcommand.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -108,7 +109,7 @@ std::int64_t chunkSteps(dem::World& world, double chunkMs) {
   const auto t0 = std::chrono::steady_clock::now();
   world.advance(20);
   const double perStep = seconds(t0, std::chrono::steady_clock::now()) / 20;
-  const auto steps = static_cast<std::int64_t>(1e-3 * chunkMs / std::max(perStep, 1e-9) / 10 + 0.5) * 10;
+  const auto steps = std::llround(1e-3 * chunkMs / std::max(perStep, 1e-9) / 10) * 10;
   return std::max<std::int64_t>(10, steps);
 }
 

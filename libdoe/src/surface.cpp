@@ -40,7 +40,7 @@ QuadraticForm quadraticForm(const ModelTerms& terms, const Eigen::VectorXd& coef
 
 CanonicalAnalysis canonicalAnalysis(const QuadraticForm& q) {
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(q.B);
-  const Eigen::VectorXd lambda = eig.eigenvalues();
+  const Eigen::VectorXd& lambda = eig.eigenvalues();
   const double scale = lambda.cwiseAbs().maxCoeff();
   if (scale == 0) throw std::invalid_argument("the model has no second-order terms: no stationary point");
   Eigen::FullPivLU<Eigen::MatrixXd> lu(q.B);

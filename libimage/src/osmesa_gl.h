@@ -13,25 +13,27 @@
 namespace image::detail {
 
 // Every GL function the renderer calls; the prototypes only give the pointer types.
-#define REPOSE_GL_FUNCTIONS(X)                                                                                       \
-  X(glGetString)                                                                                                     \
-  X(glGetError)                                                                                                      \
-  X(glGetIntegerv) X(glViewport) X(glEnable) X(glDisable) X(glDepthFunc) X(glClearColor) X(glClearDepth) X(glClear)  \
-      X(glScissor) X(glReadPixels) X(glPixelStorei) X(glFinish) X(glGenFramebuffers) X(glBindFramebuffer)            \
-          X(glFramebufferRenderbuffer) X(glCheckFramebufferStatus) X(glDeleteFramebuffers) X(glGenRenderbuffers)     \
-              X(glBindRenderbuffer) X(glRenderbufferStorage) X(glDeleteRenderbuffers) X(glCreateShader)              \
-                  X(glShaderSource) X(glCompileShader) X(glGetShaderiv) X(glGetShaderInfoLog) X(glDeleteShader)      \
-                      X(glCreateProgram) X(glAttachShader) X(glLinkProgram) X(glGetProgramiv) X(glGetProgramInfoLog) \
-                          X(glDeleteProgram) X(glUseProgram) X(glGetUniformLocation) X(glUniform1i) X(glUniform1f)   \
-                              X(glUniform2f) X(glUniform3f) X(glGenVertexArrays) X(glBindVertexArray)                \
-                                  X(glDeleteVertexArrays) X(glGenBuffers) X(glBindBuffer) X(glBufferData)            \
-                                      X(glDeleteBuffers) X(glVertexAttribPointer) X(glEnableVertexAttribArray)       \
-                                          X(glVertexAttribDivisor) X(glDrawArraysInstanced) X(glDrawArrays)          \
-                                              X(glGenTextures) X(glBindTexture) X(glTexImage2D) X(glTexParameteri)   \
-                                                  X(glDeleteTextures) X(glFramebufferTexture2D) X(glActiveTexture)
+#define REPOSE_GL_FUNCTIONS(X)                                                                                         \
+  X(glGetString)                                                                                                       \
+  X(glGetError)                                                                                                        \
+  X(glGetIntegerv)                                                                                                     \
+  X(glViewport)                                                                                                        \
+  X(glEnable) X(glDisable) X(glDepthFunc) X(glClearColor) X(glClearDepth) X(glClear) X(glScissor) X(glReadPixels)      \
+      X(glPixelStorei) X(glFinish) X(glGenFramebuffers) X(glBindFramebuffer) X(glFramebufferRenderbuffer)              \
+          X(glCheckFramebufferStatus) X(glDeleteFramebuffers) X(glGenRenderbuffers) X(glBindRenderbuffer)              \
+              X(glRenderbufferStorage) X(glDeleteRenderbuffers) X(glCreateShader) X(glShaderSource) X(glCompileShader) \
+                  X(glGetShaderiv) X(glGetShaderInfoLog) X(glDeleteShader) X(glCreateProgram) X(glAttachShader)        \
+                      X(glLinkProgram) X(glGetProgramiv) X(glGetProgramInfoLog) X(glDeleteProgram) X(glUseProgram)     \
+                          X(glGetUniformLocation) X(glUniform1i) X(glUniform1f) X(glUniform2f) X(glUniform3f)          \
+                              X(glGenVertexArrays) X(glBindVertexArray) X(glDeleteVertexArrays) X(glGenBuffers)        \
+                                  X(glBindBuffer) X(glBufferData) X(glDeleteBuffers) X(glVertexAttribPointer)          \
+                                      X(glEnableVertexAttribArray) X(glVertexAttribDivisor) X(glDrawArraysInstanced)   \
+                                          X(glDrawArrays) X(glGenTextures) X(glBindTexture) X(glTexImage2D)            \
+                                              X(glTexParameteri) X(glDeleteTextures) X(glFramebufferTexture2D)         \
+                                                  X(glActiveTexture)
 
 struct GlApi {
-#define REPOSE_GL_POINTER(name) decltype(&::name) name = nullptr;
+#define REPOSE_GL_POINTER(name) decltype(&::name) name = nullptr;  // NOLINT(bugprone-macro-parentheses): a declarator
   REPOSE_GL_FUNCTIONS(REPOSE_GL_POINTER)
 #undef REPOSE_GL_POINTER
 };

@@ -89,7 +89,7 @@ TEST_CASE("measure command: bad files fail one by one, the batch goes on, exit c
   Scratch s;
   const auto good = s.photo("good.png", 28, 31);
   std::ofstream(s.path("notes.png")) << "hello\n";
-  std::ofstream(s.path("empty.jpg"));
+  std::ofstream(s.path("empty.jpg")).close();  // an empty file
   {
     std::ifstream in(good, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

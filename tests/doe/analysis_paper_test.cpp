@@ -13,7 +13,7 @@ namespace {
 // A printed number holds to half a unit of its last printed digit.
 void checkPrinted(double computed, const std::string& printed, const std::string& what) {
   INFO(what << ": computed " << computed << ", printed " << printed);
-  if (printed.rfind("<", 0) == 0) {
+  if (printed.rfind('<', 0) == 0) {
     CHECK(computed < std::stod(printed.substr(1)));
     return;
   }
@@ -66,7 +66,7 @@ doe::Analysis table8Analysis(const std::string& variety, bool withCentre) {
 TEST_CASE("Table 11 refit gives Eq. 17 and 18 in actual units to every printed digit") {
   const auto eq = doe_test::readPaperTable("regression_equations_eq17_18.csv");
   for (const auto& printed : eq.rows) {
-    const std::string variety = printed[0];
+    const std::string& variety = printed[0];
     const auto a = table11Analysis(variety);
     REQUIRE(a.actualTerms.names() == std::vector<std::string>{"Intercept", "A", "B", "AB", "A^2", "B^2"});
     const char* columns[] = {"intercept", "A", "B", "AB", "A2", "B2"};

@@ -85,7 +85,7 @@ TEST_CASE("heap stage: base line at a plate edge, with and without plate contras
     const auto photo = image::drawSyntheticHeap(o);
     const auto base = baseLineOf(photo);
     INFO("plate gray level " << plate);
-    CHECK(base.y == static_cast<int>(photo.baseY + 0.5));
+    CHECK(base.y == static_cast<int>(std::lround(photo.baseY)));
     CHECK(base.plateFound == (plate >= 0));
   }
 }

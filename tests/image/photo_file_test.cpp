@@ -58,7 +58,7 @@ class StderrCapture {
   int saved_;
 };
 
-std::vector<unsigned char> encoded(const cv::Mat& image, const std::string& ext, std::vector<int> params = {}) {
+std::vector<unsigned char> encoded(const cv::Mat& image, const std::string& ext, const std::vector<int>& params = {}) {
   std::vector<unsigned char> bytes;
   REQUIRE(cv::imencode(ext, image, bytes, params));
   return bytes;

@@ -153,7 +153,7 @@ class HeapTest {
   }
   StageRun restStage(const std::string& name, const StageConfig& s);
   StageRun liftStage();
-  void finishStage(StageRun s);
+  void finishStage(const StageRun& s);
   void writeResult(bool complete);
   void removeInterruptedState() const;
 
@@ -390,7 +390,7 @@ void HeapTest::writeResult(bool complete) {
   writeFileAtomically(ctl_.outDir / "result.json", result_.dump(2) + "\n");
 }
 
-void HeapTest::finishStage(StageRun s) {
+void HeapTest::finishStage(const StageRun& s) {
   result_["stages"].push_back(toJson(s));
   auto& w = scene_->world;
   if (interrupted()) {

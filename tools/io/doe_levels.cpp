@@ -12,7 +12,7 @@ std::vector<doe::Factor> readLevelsFile(const std::filesystem::path& file) {
   const auto low = table.numbers("low"), high = table.numbers("high");
   std::vector<doe::Factor> factors;
   for (std::size_t r = 0; r < table.rowCount(); ++r) {
-    const std::string name = table.cell(r, names);
+    const std::string& name = table.cell(r, names);
     const std::string where = file.string() + ": row " + std::to_string(r + 2) + ": ";
     if (name.empty()) throw std::runtime_error(where + "empty factor name");
     if (!(low[r] < high[r]))

@@ -35,11 +35,10 @@ void overlayInto(nlohmann::json& target, const nlohmann::json& defaults, const n
       throw Error(origin + ": unknown key " + here + " (known here: " + known + ")");
     }
     const auto& def = defaults.at(key);
-    if (def.is_null()) {
-      target[key] = value;
-    } else if (!sameKind(def, value)) {
+    // A null default takes a value of any kind.
+    if (!def.is_null() && !sameKind(def, value))
       throw Error(origin + ": " + here + " must be " + kindName(def) + ", got " + value.dump());
-    } else if (def.is_object()) {
+    if (def.is_object()) {
       overlayInto<Error>(target[key], def, value, here, origin);
     } else {
       target[key] = value;

@@ -157,7 +157,7 @@ std::string materialReportMarkdown(const MaterialSummary& m, const MaterialTests
     << "Computed by `repose material` from the physical tests (Wang et al. 2022, §2.1, §3, §4.1). "
     << "Poisson ratio " << m.poissonRatio << " (an input of the Hertz formula, eq. 12, not measured).\n\n";
   const auto table = [&](const char* title, const std::filesystem::path& file,
-                         std::vector<std::pair<const char*, const std::optional<QuantityStats>*>> rows) {
+                         const std::vector<std::pair<const char*, const std::optional<QuantityStats>*>>& rows) {
     bool any = false;
     for (const auto& r : rows) any = any || r.second->has_value();
     if (!any) return;

@@ -11,7 +11,7 @@
 
 #include "interrupt.h"
 
-extern char** environ;
+extern char** environ;  // NOLINT(readability-redundant-declaration): POSIX declares it in no header
 
 namespace repose::cli {
 
