@@ -16,6 +16,7 @@ option(REPOSE_BUILD_BENCH "Build the Google Benchmark programs (needs libbenchma
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(ReposeWarnings)
+include(ReposeSanitize)
 include(ReposeDependencies)
 
 add_subdirectory(libdem)

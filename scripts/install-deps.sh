@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Installs Repose's build dependencies from Debian 12 packages; with --test also what the test
-# suite needs beyond them (Slurm and munge, whose daemons the Slurm test starts on localhost:
-# a quickstart does not need them). Idempotent: packages already present are skipped; works as
-# root or through sudo.
+# Installs Repose's build dependencies from Debian 12 packages, and with
+#   --test      what the test suite needs beyond them (Slurm and munge, whose daemons the Slurm
+#               test starts on localhost: a quickstart does not need them);
+#   --sanitize  clang, its sanitizer runtimes, LLVM's OpenMP runtime with its TSan tool (Archer)
+#               and llvm-symbolizer, for scripts/sanitize.sh;
+#   --tidy      clang-tidy, for scripts/tidy.sh.
+# Idempotent: packages already present are skipped; works as root or through sudo.
 set -euo pipefail
 
 packages=(
@@ -11,9 +14,17 @@ packages=(
   nlohmann-json3-dev doctest-dev libcli11-dev libassimp-dev
   libbenchmark-dev gnuplot-nox
 )
-if [ "${1:-}" = --test ]; then
-  packages+=(slurm-wlm munge)
-fi
+for flag in "$@"; do
+  case "$flag" in
+    --test) packages+=(slurm-wlm munge) ;;
+    --sanitize) packages+=(clang libclang-rt-dev libomp-dev llvm) ;;
+    --tidy) packages+=(clang-tidy) ;;
+    *)
+      echo "install-deps: error: unknown option $flag (known: --test, --sanitize, --tidy)" >&2
+      exit 2
+      ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do
