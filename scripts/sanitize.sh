@@ -4,7 +4,7 @@
 #   thread   ThreadSanitizer over the DEM tests, in build-tsan/ (libdem and test_dem only);
 #   address  AddressSanitizer + UndefinedBehaviorSanitizer over the fast suites, in build-asan/.
 # Usage: scripts/sanitize.sh [thread] [address]   (both when none is named)
-# README, "Sanitizers", says which tests each job runs and why.
+# README, "Sanitizers and clang-tidy", says which tests each job runs and why.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/install-deps.sh" --sanitize
