@@ -60,7 +60,7 @@ class StderrCapture {
   int saved_;
 };
 
-std::vector<unsigned char> encoded(const cv::Mat& image, const std::string& ext, std::vector<int> params = {}) {
+std::vector<unsigned char> encoded(const cv::Mat& image, const std::string& ext, const std::vector<int>& params = {}) {
   std::vector<unsigned char> bytes;
   REQUIRE(cv::imencode(ext, image, bytes, params));
   return bytes;
@@ -242,7 +242,9 @@ TEST_CASE("photo file: PNG and JPEG decode to the pixels cv::imdecode gives, EXI
       {"bgr.jpg", encoded(bgr, ".jpg")},
       {"gray.jpg", encoded(gray, ".jpg")},
       {"progressive.jpg", encoded(bgr, ".jpg", {cv::IMWRITE_JPEG_PROGRESSIVE, 1})}};
-  for (const auto& [name, bytes] : files) {
+  for (const auto& file : files) {
+    const std::string& name = file.first;  // not a structured binding: clang 14 cannot capture one
+    const std::vector<unsigned char>& bytes = file.second;
     CAPTURE(name);
     writeBytes(dir / name, bytes, bytes.size());
     const cv::Mat mine = image::readPhoto(dir / name), theirs = cv::imdecode(bytes, cv::IMREAD_COLOR);

@@ -35,11 +35,10 @@ void overlayInto(nlohmann::json& target, const nlohmann::json& defaults, const n
       throw Error(origin + ": unknown key " + here + " (known here: " + known + ")");
     }
     const auto& def = defaults.at(key);
-    if (def.is_null()) {
-      target[key] = value;
-    } else if (!sameKind(def, value)) {
+    // A null default takes a value of any kind.
+    if (!def.is_null() && !sameKind(def, value))
       throw Error(origin + ": " + here + " must be " + kindName(def) + ", got " + value.dump());
-    } else if (def.is_object()) {
+    if (def.is_object()) {
       overlayInto<Error>(target[key], def, value, here, origin);
     } else {
       target[key] = value;
@@ -142,7 +141,8 @@ void requireKnownKeys(const nlohmann::json& object, const nlohmann::json::json_p
                       std::initializer_list<const char*> allowed, const std::filesystem::path& file) {
   const std::string at = where.empty() ? std::string("the top level") : where.to_string();
   if (!object.is_object()) throw std::runtime_error(file.string() + ": " + at + " must be an object");
-  for (const auto& [key, value] : object.items()) {
+  for (const auto& item : object.items()) {
+    const std::string& key = item.key();  // not a structured binding: clang 14 cannot capture one
     const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });
     if (known) continue;
     std::string list;
