@@ -13,7 +13,7 @@ The study behind docs/IMAGE_RESPONSE.md (issue 34). Pure Python 3 (no packages),
 
 Each prints a Markdown table. `geometric()` below re-implements tools/heap/heap_angle.cpp
 (measureHeapAngle) line for line; `check` compares it with the `geometric` section that
-`repose simulate` wrote (agreement to 1e-9 deg on the study's heaps). The image angle is always
+`repose simulate` wrote (agreement to 1e-8 deg on the study's 18 heaps, the CSV's 9 digits). The image angle is always
 `repose render --measure`, sized as `repose simulate` sizes its pictures (heap_run.cpp,
 camera_config.cpp: 15 mm beside the farthest sphere, 20 mm above the top, base at 0.8 of the
 height), axis and plate at the simulation's (x, y) = (0, 0), z = 0.
