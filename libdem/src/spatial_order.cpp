@@ -49,7 +49,8 @@ bool World::Impl::reorderBodies(const Eigen::Vector3d& lo, double cell, const st
     for (std::uint32_t s = 0; s < bodies.sphereCount[ob]; ++s) sphereFrom.push_back(bodies.firstSphere[ob] + s);
   std::vector<std::uint32_t> sphereTo(ns);
   for (std::size_t k = 0; k < ns; ++k) sphereTo[sphereFrom[k]] = static_cast<std::uint32_t>(k);
-    // Three independent moves, on the list build's threads.
+    // Three independent moves, on the list build's threads: each writes only its own state and
+    // reads the others' through the maps passed to it.
 #pragma omp parallel sections num_threads(parallel() ? threads() : 1)
   {
 #pragma omp section
@@ -116,7 +117,8 @@ void World::Impl::moveBodiesAndSpheres(const std::vector<std::uint32_t>& bodyFro
 
 void World::Impl::moveWallRows(const std::vector<std::uint32_t>& sphereFrom) {
   if (wallStride == 0) return;
-  const std::size_t ns = spheres.size();
+  // The sphere count from the map, not from `spheres`, which moveBodiesAndSpheres swaps meanwhile.
+  const std::size_t ns = sphereFrom.size();
   std::vector<contact::History> h(wallHistory.size());
   std::vector<Eigen::Vector3d> rolling(wallRollingSpring.size());
   std::vector<std::uint8_t> t(wallTouching.size());
@@ -135,7 +137,7 @@ void World::Impl::renumberOldList(const std::vector<std::uint32_t>& sphereTo) {
   // Only touching pairs have any history to carry over. A pair whose ends swap order (i' > j')
   // sees its relative displacement and rolling spring from the other side: both change sign.
   if (oldPairs.rowStart.empty()) return;
-  const std::size_t ns = spheres.size();
+  const std::size_t ns = sphereTo.size();  // not spheres.size(): moveBodiesAndSpheres swaps them meanwhile
   const bool withRolling = rollingSprings();
   std::vector<std::tuple<std::uint32_t, std::uint32_t, contact::History, Eigen::Vector3d>> kept;
   const std::size_t rows = oldPairs.rowStart.size() - 1;

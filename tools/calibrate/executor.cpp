@@ -18,7 +18,7 @@
 #include "process.h"
 #include "run_store.h"
 
-extern char** environ;
+extern char** environ;  // NOLINT(readability-redundant-declaration): POSIX declares it in no header
 
 namespace repose::cli {
 

@@ -10,7 +10,7 @@ namespace repose::cli {
 
 namespace fs = std::filesystem;
 
-RunStore::RunStore(fs::path workdir) : workdir_(fs::absolute(std::move(workdir)).lexically_normal()) {}
+RunStore::RunStore(const fs::path& workdir) : workdir_(fs::absolute(workdir).lexically_normal()) {}
 
 fs::path RunStore::runDir(const std::string& hash) const {
   return workdir_ / "runs" / hash;

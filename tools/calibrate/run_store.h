@@ -16,7 +16,7 @@ namespace repose::cli {
 /// finished), failed.json if it failed, and log.txt. A finished run is never redone.
 class RunStore {
  public:
-  explicit RunStore(std::filesystem::path workdir);
+  explicit RunStore(const std::filesystem::path& workdir);
 
   const std::filesystem::path& workdir() const { return workdir_; }
   std::filesystem::path runDir(const std::string& hash) const;
