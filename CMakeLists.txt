@@ -18,6 +18,7 @@ include(GNUInstallDirs)
 include(ReposeWarnings)
 include(ReposeSanitize)
 include(ReposeDependencies)
+include(ReposeGitCommit)
 
 add_subdirectory(libdem)
 add_subdirectory(libdoe)

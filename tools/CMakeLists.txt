@@ -76,9 +76,11 @@ repose_tools_add_folder(photos repose::doe repose::image)
 repose_tools_add_folder(calibrate repose::doe repose::image)
 repose_tools_add_folder(cli CLI11::CLI11 GSL::gsl)
 target_compile_definitions(repose_tools_heap PRIVATE REPOSE_VERSION="${PROJECT_VERSION}")
+# Only build_info.cpp sees the commit: a new commit recompiles that one file.
+set_source_files_properties(system/build_info.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "REPOSE_VERSION=\"${PROJECT_VERSION}\";REPOSE_COMMIT=\"${REPOSE_GIT_COMMIT}\"")
 
 add_executable(repose cli/main.cpp)
 target_link_libraries(repose PRIVATE repose_tools_cli)
-target_compile_definitions(repose PRIVATE REPOSE_VERSION="${PROJECT_VERSION}")
 repose_set_warnings(repose)
 install(TARGETS repose RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

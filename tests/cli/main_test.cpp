@@ -12,6 +12,11 @@ TEST_CASE("repose --version prints the version") {
   const auto r = runRepose("--version");
   CHECK(r.exitCode == 0);
   CHECK(r.out.find("repose 0.") == 0);
+  // and the commit it was built from: 12 hex digits in a git checkout, "unknown" outside one
+  const auto commit = r.out.find("(commit ");
+  REQUIRE(commit != std::string::npos);
+  const std::string id = r.out.substr(commit + 8, r.out.find(')', commit) - commit - 8);
+  CHECK((id == "unknown" || (id.size() == 12 && id.find_first_not_of("0123456789abcdef") == std::string::npos)));
 }
 
 TEST_CASE("repose --help lists the subcommands") {

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "build_info.h"
 #include "commands.h"
 #include "errors.h"
 
@@ -55,7 +56,8 @@ int main(int argc, char** argv) {
   gsl_set_error_handler_off();
 
   CLI::App app{"Repose: calibrate DEM material parameters from angle-of-repose tests", "repose"};
-  app.set_version_flag("--version", std::string("repose ") + REPOSE_VERSION);
+  app.set_version_flag("--version",
+                       "repose " + repose::cli::reposeVersion() + " (commit " + repose::cli::reposeCommit() + ")");
   app.require_subcommand(1);
   app.footer("Run 'repose <command> --help' for the options of one command.");
 

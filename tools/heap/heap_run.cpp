@@ -1,6 +1,7 @@
 #include "heap_run.h"
 
 #include <gsl/gsl_rng.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
@@ -45,6 +46,14 @@ using Rng = std::unique_ptr<gsl_rng, decltype(&gsl_rng_free)>;
 
 double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+// User and system CPU time of this process so far, all its threads together [s].
+double processCpuSeconds() {
+  rusage u{};
+  if (::getrusage(RUSAGE_SELF, &u) != 0) return 0;
+  const auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return s(u.ru_utime) + s(u.ru_stime);
 }
 
 struct Scene {
@@ -470,6 +479,7 @@ json HeapTest::run() {
 
 json HeapTest::runStages() {
   const auto start = std::chrono::steady_clock::now();
+  const double cpuStart = processCpuSeconds();
   const std::vector<std::string> order{"fill", "settle", "lift", "heap_settle"};
   std::string restartedWhy;
   std::size_t next = 0;
@@ -519,6 +529,7 @@ json HeapTest::runStages() {
   result_["simulated_s"] = w.time();
   result_["steps"] = w.stepCount();
   result_["wall_s"] = result_.value("wall_s", 0.0) + seconds(start);
+  result_["cpu_s"] = result_.value("cpu_s", 0.0) + processCpuSeconds() - cpuStart;
   dem::writeSpheresCsv(w, (ctl_.outDir / "final_state.csv").string());
   dem::VtkSeries(ctl_.outDir.string(), "final", 1e-3 * c_.plateSizeMm).write(w);
   writeResult(true);
