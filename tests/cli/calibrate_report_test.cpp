@@ -187,17 +187,45 @@ TEST_CASE("calibrate report: rendered verification heaps next to the target phot
   }
   const std::string html = readWhole(work / "report.html");
   CHECK(html.find("<h2>Rendered heaps (verification runs)</h2>") != std::string::npos);
-  CHECK(html.find("seed 1001, azimuth 90°: ") != std::string::npos);
+  CHECK(html.find("seed 1001, view at 0°: image angle ") != std::string::npos);
   CHECK(html.find("photo sh363-like-plate.jpg: ") != std::string::npos);
   CHECK(html.find("were not rendered") == std::string::npos);
-  // 2 photos + 2 runs × 2 views as thumbnails, besides the verification box plot.
-  std::size_t embedded = 0;
-  for (auto at = html.find("figure class=\"thumb\"><img"); at != std::string::npos;
-       at = html.find("figure class=\"thumb\"><img", at + 1))
-    ++embedded;
-  CHECK(embedded == 6);
+  // 2 photos and one view of each of the 2 runs, in galleries of two columns; the box plot is not one.
+  std::size_t galleries = 0, thumbnails = 0;
+  for (auto at = html.find("<div class=\"gallery\">"); at != std::string::npos;
+       at = html.find("<div class=\"gallery\">", at + 1)) {
+    ++galleries;
+    const auto end = html.find("</div>", at);
+    for (auto f = html.find("<figure><img", at); f < end; f = html.find("<figure><img", f + 1)) ++thumbnails;
+  }
+  CHECK(galleries == 2);
+  CHECK(thumbnails == 4);
+  // Each run's folder links to its result.json and full-size views, relative to the workdir.
+  const std::string run = v["runs"][1]["run"];
+  CHECK(html.find("<a href=\"" + run + "/result.json\">result.json</a>") != std::string::npos);
+  CHECK(html.find("<a href=\"" + run + "/heap_90.png\">90°</a>") != std::string::npos);
+  CHECK(html.find(work.string()) == std::string::npos);
   const std::string md = readWhole(work / "report.md");
   CHECK(md.find("](plots/heap-1002-0.png)") != std::string::npos);
+  CHECK(md.find("[" + run + "](" + run + "/result.json)") != std::string::npos);
   CHECK(md.find("| SE of the image angle [deg] |") != std::string::npos);
+  CHECK(md.find(work.string()) == std::string::npos);
+  // The two runs were this call's: their CPU time (result.json cpu_s) is the stage's.
+  const auto& timing = report["timing"];
+  CHECK(timing["resumed"] == false);
+  REQUIRE(timing["stages"].size() == 1);
+  const auto& stage = timing["stages"][0];
+  CHECK(stage["stage"] == "verification");
+  CHECK(stage["executed"] == 2);
+  double cpu = 0;
+  for (const auto& r : v["runs"]) {
+    const auto result = json::parse(readWhole(work / r["run"].get<std::string>() / "result.json"));
+    CHECK(result["cpu_s"].get<double>() > 0);
+    cpu += result["cpu_s"].get<double>();
+  }
+  CHECK(stage["cpu_s"].get<double>() == doctest::Approx(cpu));
+  CHECK(timing["cpu_s"].get<double>() == doctest::Approx(cpu));
+  CHECK(timing["wall_s"].get<double>() >= stage["wall_s"].get<double>());
+  CHECK(md.find("| verification | 2 | 2 | 0 | none |") != std::string::npos);
   CHECK(fs::exists(work / "plots" / "heap-1002-0.png"));
 }

@@ -61,10 +61,36 @@ void addPhotos(const json& target, const fs::path& plots, ReportSection& s, json
     const fs::path file = p["file"].get<std::string>();
     const fs::path thumb = plots / ("photo-" + std::to_string(++n) + ".png");
     if (thumbnail(file, thumb, s, report))
-      s.images.emplace_back("photo " + file.filename().string() + ": " + degrees(p["mean_deg"]) + " (left " +
-                                degrees(p["left_deg"]) + ", right " + degrees(p["right_deg"]) + ")",
-                            thumb);
+      s.images.push_back({"photo " + file.filename().string() + ": " + degrees(p["mean_deg"]) + " (left " +
+                              degrees(p["left_deg"]) + ", right " + degrees(p["right_deg"]) + ")",
+                          thumb,
+                          {}});
   }
+}
+
+// One run's picture: its first rendered view as a thumbnail, captioned with every view's angle,
+// linked to its result.json and each view's full image. False when it has no view to show.
+bool addRunView(const json& run, const fs::path& workdir, const fs::path& plots, ReportSection& s, json& report) {
+  const std::string folder = run["run"];
+  std::string angles;
+  std::vector<std::pair<std::string, std::string>> links{{"result.json", folder + "/result.json"}};
+  const json* shown = nullptr;
+  for (const auto& view : run["views"]) {
+    const std::string azimuth = azimuthLabel(view["azimuth_deg"].get<double>());
+    angles += (angles.empty() ? "" : ", ") + azimuth + "°: " + degrees(view["mean_deg"]);
+    if (!view.contains("file")) continue;
+    links.emplace_back(azimuth + "°", view["file"].get<std::string>());
+    if (!shown) shown = &view;
+  }
+  if (!shown) return false;
+  const std::string azimuth = azimuthLabel((*shown)["azimuth_deg"].get<double>());
+  const fs::path thumb = plots / ("heap-" + run["seed"].dump() + "-" + azimuth + ".png");
+  if (!thumbnail(workdir / (*shown)["file"].get<std::string>(), thumb, s, report)) return false;
+  s.images.push_back({"seed " + run["seed"].dump() + ", view at " + azimuth + "°: image angle " +
+                          degrees(run["image_deg"]) + " (views " + angles + "), geometric " +
+                          degrees(run["geometric_deg"]),
+                      thumb, links});
+  return true;
 }
 
 void addHeaps(const json& v, const fs::path& workdir, const fs::path& plots, ReportSection& s, json& report) {
@@ -79,22 +105,13 @@ void addHeaps(const json& v, const fs::path& workdir, const fs::path& plots, Rep
   std::size_t shown = 0;
   std::vector<std::string> errors;
   for (const auto& r : v["runs"]) {
+    table.links[{table.rows.size(), 5}] = r["run"].get<std::string>() + "/result.json";
     table.rows.push_back({r["seed"].dump(), degrees(r["geometric_deg"], "%.2f"), degrees(r["image_deg"], "%.2f"),
                           degrees(r.value("image_sd_deg", json()), "%.2f"),
                           degrees(r.value("image_se_deg", json()), "%.2f"), r["run"]});
     if (r.contains("image_error"))
       errors.push_back("seed " + r["seed"].dump() + ": " + r["image_error"].get<std::string>());
-    for (const auto& view : r["views"]) {
-      if (!view.contains("file")) continue;
-      const std::string azimuth = azimuthLabel(view["azimuth_deg"].get<double>());
-      const fs::path thumb = plots / ("heap-" + r["seed"].dump() + "-" + azimuth + ".png");
-      if (!thumbnail(workdir / view["file"].get<std::string>(), thumb, s, report)) continue;
-      s.images.emplace_back("seed " + r["seed"].dump() + ", azimuth " + azimuth + "°: " + degrees(view["mean_deg"]) +
-                                " (left " + degrees(view["left_deg"]) + ", right " + degrees(view["right_deg"]) +
-                                "; geometric " + degrees(r["geometric_deg"]) + ")",
-                            thumb);
-      ++shown;
-    }
+    shown += addRunView(r, workdir, plots, s, report) ? 1 : 0;
   }
   s.tables.push_back(table);
   for (const auto& e : errors) s.text.push_back("Rendering failed for " + e + ".");
@@ -105,8 +122,10 @@ void addHeaps(const json& v, const fs::path& workdir, const fs::path& plots, Rep
         "verification runs, a few seconds each) or /simulation/output/render to true (renders every run).");
   else if (shown > 0)
     s.text.push_back(
-        "Rendered heaps of the verification runs (heap_<azimuth>.png in each run folder), measured by the "
-        "same photo pipeline; the angle is the mean of left and right of that view.");
+        "One rendered view per verification run (its first; heap_<azimuth>.png in the run folder), measured by the "
+        "same photo pipeline as the photos; the caption gives every view's angle (mean of left and right) and links "
+        "to the run's result.json and its full-size views. The run folders' links work where report.html sits in "
+        "its calibration folder.");
 }
 
 }  // namespace

@@ -9,10 +9,18 @@
 #include <vector>
 
 #include "atomic_file.h"
-#include "base64.h"
 #include "calibration_gallery.h"
 #include "gnuplot.h"
+#include "parameter_names.h"
+#include "report_diagnostics.h"
+#include "report_format.h"
+#include "report_material.h"
+#include "report_plot.h"
+#include "report_provenance.h"
 #include "report_section.h"
+#include "report_summary.h"
+#include "report_uncertainty.h"
+#include "report_writer.h"
 
 namespace repose::cli {
 
@@ -24,17 +32,11 @@ namespace {
 using Table = ReportTable;
 using Section = ReportSection;
 
-std::string num(const json& v, const char* format = "%.4g") {
-  if (!v.is_number()) return "–";
-  char b[64];
-  std::snprintf(b, sizeof b, format, v.get<double>());
-  return b;
-}
+using report_format::num;
+using report_format::pValue;
 
-std::string pValue(const json& v) {
-  if (!v.is_number()) return "–";
-  return v.get<double>() < 0.0001 ? "< 0.0001" : num(v, "%.4f");
-}
+// Design-Expert's level for the surface's ANOVA labels (the screening has its own alpha).
+constexpr double kSurfaceAlpha = 0.05;
 
 // The mean of a run's numbers over its replicate fills, skipping the fills not measured.
 json fillMean(const json& values) {
@@ -54,9 +56,9 @@ bool anyNumber(const json& runs, const char* key) {
 
 // The design's runs with the response the stage fitted and, beside it, the other angle and the
 // image angle's standard error over the views, so that the two can be compared run by run.
-Table designTable(const std::string& title, const json& design, const std::string& first = "run") {
+Table designTable(const std::string& title, const json& design, const json& factors, const std::string& first = "run") {
   Table t{title, {first}, {}};
-  for (const auto& f : design["factors"]) t.header.push_back(f.get<std::string>());
+  for (const auto& f : design["factors"]) t.header.push_back(factorColumn(factors, f.get<std::string>()));
   const json& runs = design["runs"];
   const std::string response = design.value("response", "geometric");
   const bool imageResponse = response == "image";
@@ -87,11 +89,16 @@ Table designTable(const std::string& title, const json& design, const std::strin
   return t;
 }
 
-Table anovaTable(const std::string& title, const json& analysis) {
-  Table t{title, {"source", "sum of squares", "df", "mean square", "F", "p"}, {}};
-  for (const auto& r : analysis["anova"])
-    t.rows.push_back(
-        {r["source"], num(r["ss"]), std::to_string(r["df"].get<int>()), num(r["ms"]), num(r["F"]), pValue(r["p"])});
+// Design-Expert's ANOVA, each tested source labelled significant or not at `alpha` (for the lack
+// of fit, significant is the bad news).
+Table anovaTable(const std::string& title, const json& analysis, double alpha, const json& factors) {
+  Table t{title, {"source", "sum of squares", "df", "mean square", "F", "p", "at α = " + num(json(alpha))}, {}};
+  for (const auto& r : analysis["anova"]) {
+    const std::string verdict =
+        r["p"].is_number() ? (r["p"].get<double>() < alpha ? "significant" : "not significant") : "";
+    t.rows.push_back({factorColumn(factors, r["source"]), num(r["ss"]), std::to_string(r["df"].get<int>()),
+                      num(r["ms"]), num(r["F"]), pValue(r["p"]), verdict});
+  }
   return t;
 }
 
@@ -125,42 +132,38 @@ std::string dataLabel(std::string text) {
   return '"' + text + '"';
 }
 
-// One gnuplot data block: lines of whitespace-separated values.
 std::string dataBlock(const std::string& name, const std::vector<std::vector<double>>& rows) {
-  std::ostringstream s;
-  s << "$" << name << " << EOD\n";
-  for (const auto& r : rows) {
-    for (const double v : r) s << v << ' ';
-    s << '\n';
-  }
-  s << "EOD\n";
-  return s.str();
+  return gnuplotDataBlock(name, rows);
 }
 
 void plot(Section& section, const std::string& caption, const std::string& script, const fs::path& png, json& report) {
-  std::string error;
-  if (renderGnuplot(script, png, error))
-    section.images.emplace_back(caption, png);
-  else
-    report["plot_errors"].push_back(error), section.text.push_back("(plot not made: " + error + ")");
+  addPlot(section, caption, script, png, report);
+}
+
+// "B, D" with their meanings: "B (seed–seed rolling friction), D (seed–steel rolling friction)".
+std::string namedFactors(const json& names, const json& factors) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + factorColumn(factors, n.get<std::string>());
+  return s.empty() ? "none" : s;
 }
 
 Section screeningSection(const json& s, const fs::path& plots, json& report) {
+  const json& factors = report["factors"];
   Section sec{"Screening (Plackett–Burman)", {}, {}, {}};
   if (s.value("skipped", false)) {
-    sec.text.push_back("Skipped; significant factors given: " + s["significant"].dump() + ".");
+    sec.text.push_back("Skipped; significant factors given: " + namedFactors(s["significant"], factors) + ".");
     return sec;
   }
-  sec.tables.push_back(designTable("Design and responses (as Table 8)", s["design"]));
-  sec.tables.push_back(anovaTable("ANOVA (as Table 9)", s["analysis"]));
+  sec.tables.push_back(designTable("Design and responses (as Table 8)", s["design"], factors));
+  sec.tables.push_back(anovaTable("ANOVA (as Table 9)", s["analysis"], s["alpha"].get<double>(), factors));
   Table effects{"Standardized effects", {"term", "standardized effect", "contribution %"}, {}};
   std::vector<std::pair<double, std::string>> bars;
   for (const auto& e : s["analysis"]["effects"]) {
-    effects.rows.push_back({e["term"], num(e["effect"]), num(e["contribution_pct"], "%.2f")});
+    effects.rows.push_back({factorColumn(factors, e["term"]), num(e["effect"]), num(e["contribution_pct"], "%.2f")});
     if (e["effect"].is_number()) bars.emplace_back(e["effect"].get<double>(), e["term"].get<std::string>());
   }
   sec.tables.push_back(effects);
-  sec.text.push_back("Significant at α = " + num(s["alpha"]) + ": " + s["significant"].dump() + ".");
+  sec.text.push_back("Significant at α = " + num(s["alpha"]) + ": " + namedFactors(s["significant"], factors) + ".");
   std::sort(bars.begin(), bars.end(), [](auto& a, auto& b) { return std::abs(a.first) > std::abs(b.first); });
   std::ostringstream d;
   d << "$effects << EOD\n";
@@ -178,12 +181,13 @@ Section screeningSection(const json& s, const fs::path& plots, json& report) {
 }
 
 Section ascentSection(const json& a, double target, const fs::path& plots, json& report) {
+  const json& factors = report["factors"];
   Section sec{"Steepest ascent", {}, {}, {}};
   if (a.value("skipped", false)) {
     sec.text.push_back("Skipped; the response-surface ranges were given.");
     return sec;
   }
-  Table t = designTable("Steepest-ascent path (as Table 10)", a["design"], "step");
+  Table t = designTable("Steepest-ascent path (as Table 10)", a["design"], factors, "step");
   t.header.push_back("relative error %");
   std::vector<std::vector<double>> rows;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
@@ -225,7 +229,7 @@ void oneFactorSurfacePlot(Section& sec, const json& s, const std::string& tl, co
   const std::vector<std::vector<double>> pick{{s["chosen"][0].get<double>(), s["predicted_deg"].get<double>()}};
   plot(sec, "Fitted response with the target and the chosen point",
        dataBlock("fit", fitted) + dataBlock("runs", runs) + dataBlock("chosen", pick) + "set xlabel " +
-           gnuplotQuote(factors[0].get<std::string>()) +
+           gnuplotQuote(factorColumn(report["factors"], factors[0].get<std::string>())) +
            "\nset ylabel 'repose angle [deg]'\nset grid\nset key top left\n"
            "plot $fit using 1:2 with lines lw 2 title 'quadratic fit', $runs using 1:2 with points pt 6 ps 1.5 "
            "title 'design runs', " +
@@ -284,8 +288,8 @@ void twoFactorSurfacePlot(Section& sec, const json& s, const std::string& tl, co
   for (const auto& r : s["design"]["runs"]) design.push_back({r["x"][0].get<double>(), r["x"][1].get<double>()});
   const std::vector<std::vector<double>> pick{{s["chosen"][0].get<double>(), s["chosen"][1].get<double>()}};
   std::string script = dataBlock("curve", curve) + dataBlock("design", design) + dataBlock("chosen", pick) +
-                       "set xlabel " + gnuplotQuote(factors[0].get<std::string>()) + "\nset ylabel " +
-                       gnuplotQuote(factors[1].get<std::string>()) +
+                       "set xlabel " + gnuplotQuote(factorColumn(report["factors"], factors[0].get<std::string>())) +
+                       "\nset ylabel " + gnuplotQuote(factorColumn(report["factors"], factors[1].get<std::string>())) +
                        "\nset key outside bottom center horizontal\n"
                        "set cblabel 'predicted angle [deg]'\nset palette rgbformulae 33,13,10\n";
   if (!grid.empty()) {
@@ -305,20 +309,31 @@ void twoFactorSurfacePlot(Section& sec, const json& s, const std::string& tl, co
        plots / "surface.png", report);
 }
 
+// The solve rule in words: "the target-curve point nearest the design's centre" or nearest given values.
+std::string ruleWords(const json& rule, const json& factors) {
+  const json& closest = rule.value("closest_to", json::object());
+  if (closest.empty()) return "the point of the target curve nearest the design's centre, in coded units";
+  std::string given;
+  for (auto it = closest.begin(); it != closest.end(); ++it)
+    given += (given.empty() ? "" : ", ") + factorColumn(factors, it.key()) + " = " + num(it.value());
+  return "the point of the target curve nearest " + given + " (solve/closest_to), in coded units";
+}
+
 Section surfaceSection(const json& s, double target, const fs::path& plots, json& report) {
   Section sec{"Response surface", {}, {}, {}};
   if (s.value("skipped", false)) {
     sec.text.push_back("Skipped; the verification point was given.");
     return sec;
   }
-  sec.tables.push_back(designTable("Design and responses (as Table 11)", s["design"]));
-  sec.tables.push_back(anovaTable("ANOVA of the quadratic model (as Table 12)", s["analysis"]));
+  sec.tables.push_back(designTable("Design and responses (as Table 11)", s["design"], report["factors"]));
+  sec.tables.push_back(
+      anovaTable("ANOVA of the quadratic model (as Table 12)", s["analysis"], kSurfaceAlpha, report["factors"]));
   sec.tables.push_back(fitTable(s["analysis"]));
   sec.text.push_back("Coded units: " + equation(s["analysis"]["coefficients"]));
   sec.text.push_back("Actual units: " + equation(s["analysis"]["coefficients_actual"]));
-  Table chosen{"Chosen point (rule: " + s["rule"].dump() + ")", {}, {{}}};
+  Table chosen{"Chosen point (" + ruleWords(s["rule"], report["factors"]) + ")", {}, {{}}};
   for (std::size_t i = 0; i < s["chosen"].size(); ++i) {
-    chosen.header.push_back(s["design"]["factors"][i]);
+    chosen.header.push_back(factorColumn(report["factors"], s["design"]["factors"][i]));
     chosen.rows[0].push_back(num(s["chosen"][i]));
   }
   chosen.header.push_back("predicted angle [deg]");
@@ -407,108 +422,40 @@ Section verificationSection(const json& v, const fs::path& plots, json& report) 
   return sec;
 }
 
-std::string escapeHtml(const std::string& s) {
-  std::string o;
-  for (char c : s) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-  return o;
-}
-
-std::string readBinary(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string markdown(const std::vector<Section>& sections, const std::string& intro) {
-  std::ostringstream m;
-  m << "# Calibration report\n\n" << intro << "\n";
-  for (const auto& s : sections) {
-    m << "\n## " << s.heading << "\n";
-    for (const auto& t : s.tables) {
-      m << "\n**" << t.title << "**\n\n|";
-      for (const auto& h : t.header) m << ' ' << h << " |";
-      m << "\n|";
-      for (std::size_t i = 0; i < t.header.size(); ++i) m << "---|";
-      m << '\n';
-      for (const auto& r : t.rows) {
-        m << '|';
-        for (const auto& c : r) m << ' ' << c << " |";
-        m << '\n';
-      }
-    }
-    for (const auto& p : s.text) m << '\n' << p << '\n';
-    for (const auto& [caption, png] : s.images)
-      m << "\n![" << caption << "](plots/" << png.filename().string() << ")\n";
-  }
-  return m.str();
-}
-
-std::string html(const std::vector<Section>& sections, const std::string& intro) {
-  std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>Repose calibration report</title>\n<style>"
-       "body{font-family:sans-serif;max-width:1000px;margin:2em auto;color:#222}"
-       "table{border-collapse:collapse;margin:0.5em 0 1.2em}td,th{border:1px solid #bbb;padding:3px 8px;"
-       "text-align:right}th{background:#eee}caption{font-weight:bold;text-align:left;padding:4px 0}"
-       "img{max-width:100%}figure{margin:1em 0}figcaption{font-style:italic}"
-       "figure.thumb{display:inline-block;width:48%;margin:0.5em "
-       "1%;vertical-align:top;font-size:90%}</style></head><body>\n"
-       "<h1>Calibration report</h1>\n<p>"
-    << escapeHtml(intro) << "</p>\n";
-  for (const auto& s : sections) {
-    h << "<h2>" << escapeHtml(s.heading) << "</h2>\n";
-    for (const auto& t : s.tables) {
-      h << "<table><caption>" << escapeHtml(t.title) << "</caption><tr>";
-      for (const auto& c : t.header) h << "<th>" << escapeHtml(c) << "</th>";
-      h << "</tr>\n";
-      for (const auto& r : t.rows) {
-        h << "<tr>";
-        for (const auto& c : r) h << "<td>" << escapeHtml(c) << "</td>";
-        h << "</tr>\n";
-      }
-      h << "</table>\n";
-    }
-    for (const auto& p : s.text) h << "<p>" << escapeHtml(p) << "</p>\n";
-    for (const auto& [caption, png] : s.images)
-      h << (s.gallery ? "<figure class=\"thumb\">" : "<figure>") << "<img alt=\"" << escapeHtml(caption)
-        << "\" src=\"data:image/png;base64," << base64Encode(readBinary(png)) << "\"><figcaption>"
-        << escapeHtml(caption) << "</figcaption></figure>\n";
-  }
-  h << "</body></html>\n";
-  return h.str();
-}
-
 }  // namespace
 
 void writeReport(const fs::path& workdir, json& report) {
   const fs::path plots = workdir / "plots";
   fs::create_directories(plots);
   report["plot_errors"] = json::array();
+  report["provenance"] = provenanceJson();
   const double target = report["target"]["mean_deg"];
+  // The answer first (summary, factors, what to type in, how sure), then the stages as the paper
+  // reports them, the diagnostics, the pictures and what it cost.
   std::vector<Section> sections;
+  sections.push_back(summarySection(report));
+  sections.push_back(factorSection(report));
+  sections.push_back(materialSection(report, workdir));
+  sections.push_back(uncertaintySection(report));
   sections.push_back(screeningSection(report["screening"], plots, report));
   sections.push_back(ascentSection(report["ascent"], target, plots, report));
   sections.push_back(surfaceSection(report["surface"], target, plots, report));
   sections.push_back(verificationSection(report["verification"], plots, report));
+  sections.push_back(diagnosticsSection(report, plots));
   for (auto& s : heapGallerySections(report, workdir, plots)) sections.push_back(std::move(s));
-  Section result{"Calibrated parameters", {}, {{"Calibrated values (as Table 13)", {"config key", "value"}, {}}}, {}};
-  for (auto it = report["calibrated"].begin(); it != report["calibrated"].end(); ++it)
-    result.tables[0].rows.push_back({it.key(), num(it.value())});
-  result.text.push_back("Ready to use: repose simulate " + (workdir / "calibrated.json").string());
-  if (!report["failed_runs"].empty())
-    result.text.push_back(std::to_string(report["failed_runs"].size()) +
-                          " run(s) failed and were left out of the analysis: see report.json failed_runs.");
-  sections.push_back(result);
+  sections.push_back(provenanceSection(report));
   char intro[512];
-  std::snprintf(intro, sizeof intro, "Target: %.3f ± %.3f deg (n = %d%s). Response: %s.", target,
-                report["target"]["sd_deg"].get<double>(), report["target"]["n"].get<int>(),
+  std::snprintf(intro, sizeof intro, "Target: %.3f ± %.3f deg (n = %d%s). Response: %s. Written %s by repose %s.",
+                target, report["target"]["sd_deg"].get<double>(), report["target"]["n"].get<int>(),
                 report["target"].contains("photos") ? ", measured from photos" : "",
                 report.value("response", "geometric") == "image"
                     ? "repose angle of the rendered heap, measured by the photo pipeline (mean of the views)"
-                    : "geometric repose angle of the heap");
+                    : "geometric repose angle of the heap",
+                report["provenance"]["written_utc"].get<std::string>().c_str(),
+                report["provenance"]["repose_version"].get<std::string>().c_str());
   writeFileAtomically(workdir / "report.json", report.dump(2) + "\n");
-  writeFileAtomically(workdir / "report.md", markdown(sections, intro));
-  writeFileAtomically(workdir / "report.html", html(sections, intro));
+  writeFileAtomically(workdir / "report.md", reportMarkdown(sections, intro));
+  writeFileAtomically(workdir / "report.html", reportHtml(sections, intro));
 }
 
 }  // namespace repose::cli

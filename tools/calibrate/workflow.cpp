@@ -1,6 +1,7 @@
 #include "workflow.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <limits>
@@ -10,6 +11,8 @@
 #include "calibration_json.h"
 #include "calibration_report.h"
 #include "calibration_stages.h"
+#include "calibration_timing.h"
+#include "calibration_uncertainty.h"
 #include "doe_json.h"
 #include "interrupt.h"
 #include "run_store.h"
@@ -58,6 +61,7 @@ class Calibration {
     report_["calibrated_config"] = "calibrated.json";
     report_["calibrated"] = json::object();
     for (std::size_t i = 0; i < c_.factors.size(); ++i) report_["calibrated"][c_.factors[i].key] = (*verified)[i];
+    report_["timing"] = timing_.toJson();
     writeReport(store_.workdir(), report_);
     return {std::nullopt, report_};
   }
@@ -90,7 +94,9 @@ class Calibration {
       planned_ = PlannedStage{manifest, pending.size()};
       return std::nullopt;
     }
+    const auto stageStart = std::chrono::steady_clock::now();
     if (!pending.empty()) execute(stage, manifest, pending, hashes);
+    timing_.addStage(stage, hashes, pending, secondsSince(stageStart));
     std::vector<std::optional<FinishedRun>> y;
     json failures = json::array();
     for (std::size_t i = 0; i < hashes.size(); ++i) {
@@ -197,7 +203,8 @@ class Calibration {
     report_["screening"] = {{"design", designJson(c_.designFactors(), runs->points, c_.response)},
                             {"analysis", analysisJson(a.analysis)},
                             {"alpha", s.alpha},
-                            {"significant", namesOf(a.significant)}};
+                            {"significant", namesOf(a.significant)},
+                            {"residuals", residualsJson(a.analysis)}};
     if (a.significant.empty())
       throw std::runtime_error("screening: no factor is significant at alpha " + json(s.alpha).dump() +
                                " (see the report's ANOVA); widen the factor ranges or raise /screening/alpha");
@@ -263,7 +270,9 @@ class Calibration {
                           {"target_curve", a.curve},
                           {"chosen", a.chosen},
                           {"predicted_deg", a.predicted},
-                          {"rule", {{"closest_to", c_.solve.closestTo}}}};
+                          {"rule", {{"closest_to", c_.solve.closestTo}}},
+                          {"residuals", residualsJson(a.analysis)},
+                          {"uncertainty", surfaceUncertaintyJson(a, c_.verification.repeats)}};
     return chosen;
   }
 
@@ -376,6 +385,7 @@ class Calibration {
   const CalibrationOptions& o_;
   const CalibrationProgress& progress_;
   RunStore store_;
+  CalibrationTiming timing_{store_};  // after store_, which it reads
   json report_;
 };
 
