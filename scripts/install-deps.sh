@@ -4,7 +4,8 @@
 #               test starts on localhost: a quickstart does not need them);
 #   --sanitize  clang, its sanitizer runtimes, LLVM's OpenMP runtime with its TSan tool (Archer)
 #               and llvm-symbolizer, for scripts/sanitize.sh;
-#   --tidy      clang-tidy, for scripts/tidy.sh.
+#   --tidy      clang-tidy, for scripts/tidy.sh;
+#   --browser   Chromium, for scripts/check_report.sh (the report rendered headless).
 # Idempotent: packages already present are skipped; works as root or through sudo.
 set -euo pipefail
 
@@ -19,8 +20,9 @@ for flag in "$@"; do
     --test) packages+=(slurm-wlm munge) ;;
     --sanitize) packages+=(clang libclang-rt-dev libomp-dev llvm) ;;
     --tidy) packages+=(clang-tidy) ;;
+    --browser) packages+=(chromium) ;;
     *)
-      echo "install-deps: error: unknown option $flag (known: --test, --sanitize, --tidy)" >&2
+      echo "install-deps: error: unknown option $flag (known: --test, --sanitize, --tidy, --browser)" >&2
       exit 2
       ;;
   esac

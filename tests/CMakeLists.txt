@@ -38,3 +38,11 @@ add_test(NAME "install: find_package(repose) from a consumer project"
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-check -DGENERATOR=${CMAKE_GENERATOR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_install.cmake)
 set_tests_properties("install: find_package(repose) from a consumer project" PROPERTIES LABELS install)
+
+# The HTML report in a real browser (scripts/check_report.sh): a small calibration's report.html
+# rendered by headless Chromium, failing on a broken layout. Skipped (exit 77, saying so) where
+# Chromium is not installed: scripts/install-deps.sh --browser installs it.
+add_test(NAME "browser: a calibration's report.html lays out in headless Chromium"
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_report.sh --sample $<TARGET_FILE:repose>)
+set_tests_properties("browser: a calibration's report.html lays out in headless Chromium"
+  PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 900)
