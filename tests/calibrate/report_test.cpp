@@ -175,8 +175,13 @@ TEST_CASE("calibration report: the prediction interval at the chosen point and a
 
 TEST_CASE("calibration report: no absolute path, and the provenance and timing of a resumed call") {
   const auto dir = freshDir("provenance");
-  const json report = calibrateByHand(dir);
   const fs::path work = dir / "work";
+  // A folder where a plot goes: the plot's error names its paths, relative to the workdir.
+  fs::create_directories(work / "plots" / "surface-normal.png");
+  const json report = calibrateByHand(dir);
+  CHECK(report["plot_errors"].size() == 1);
+  CHECK(readAll(work / "report.md").find("(plot not made: cannot rename plots/surface-normal.png.tmp-") !=
+        std::string::npos);
   for (const char* file : {"report.md", "report.html"}) {
     const std::string text = readAll(work / file);
     CHECK_MESSAGE(text.find(work.string()) == std::string::npos, file << " names the workdir's absolute path");

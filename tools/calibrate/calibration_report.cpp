@@ -422,6 +422,22 @@ Section verificationSection(const json& v, const fs::path& plots, json& report) 
   return sec;
 }
 
+// The report names no path of the machine that wrote it: a message that does (a plot gnuplot could
+// not make, a picture that could not be read) names it relative to the workdir.
+void relativeToWorkdir(std::vector<Section>& sections, const fs::path& workdir) {
+  std::vector<std::string> prefixes{workdir.string() + "/"};
+  if (const auto absolute = fs::absolute(workdir).lexically_normal().string() + "/"; absolute != prefixes[0])
+    prefixes.push_back(absolute);
+  const auto strip = [&](std::string& text) {
+    for (const auto& prefix : prefixes)
+      for (auto at = text.find(prefix); at != std::string::npos; at = text.find(prefix, at))
+        text.erase(at, prefix.size());
+  };
+  for (auto& section : sections)
+    for (auto* paragraphs : {&section.text, &section.lead, &section.warnings})
+      for (auto& p : *paragraphs) strip(p);
+}
+
 }  // namespace
 
 void writeReport(const fs::path& workdir, json& report) {
@@ -453,6 +469,7 @@ void writeReport(const fs::path& workdir, json& report) {
                     : "geometric repose angle of the heap",
                 report["provenance"]["written_utc"].get<std::string>().c_str(),
                 report["provenance"]["repose_version"].get<std::string>().c_str());
+  relativeToWorkdir(sections, workdir);
   writeFileAtomically(workdir / "report.json", report.dump(2) + "\n");
   writeFileAtomically(workdir / "report.md", reportMarkdown(sections, intro));
   writeFileAtomically(workdir / "report.html", reportHtml(sections, intro));
