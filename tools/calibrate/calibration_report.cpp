@@ -358,9 +358,12 @@ Section verificationSection(const json& v, const fs::path& plots, json& report) 
   }
   const json rounds = v.value("rounds", json::array());
   if (rounds.size() > 1) {
+    std::string factorNames;  // the point holds every factor, in the config's order
+    for (const auto& f : report["factors"])
+      factorNames += (factorNames.empty() ? "" : ", ") + f["name"].get<std::string>();
     Table t{"Verification rounds (each moves the point by the level offset the previous one measured)",
-            {"round", "point", "predicted [deg]", "mean [deg]", "SD [deg]", "n", "relative error of the mean %",
-             "point's place"},
+            {"round", "point (" + factorNames + ")", "predicted [deg]", "mean [deg]", "SD [deg]", "n",
+             "relative error of the mean %", "point's place"},
             {}};
     for (const auto& r : rounds) {
       std::string point;
