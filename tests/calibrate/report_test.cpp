@@ -17,6 +17,7 @@
 #include "calibrate_config.h"
 #include "machine.h"
 #include "parameter_names.h"
+#include "report_format.h"
 #include "run_store.h"
 #include "workflow.h"
 
@@ -236,4 +237,13 @@ TEST_CASE("calibration report: config keys by physical name and unit, and the CP
         "Raspberry Pi 4 Model B Rev 1.4");
   CHECK(cpuModelOf("processor\t: 0\n") == "unknown");
   CHECK(thisMachine().logicalCpus >= 1);
+}
+
+TEST_CASE("calibration report: durations in seconds, minutes and hours") {
+  using repose::cli::report_format::duration;
+  CHECK(duration(4.25) == "4.2 s");
+  CHECK(duration(42.4) == "42 s");
+  CHECK(duration(749.4) == "12 min 29 s");
+  CHECK(duration(3719) == "1 h 02 min");
+  CHECK(duration(7199) == "2 h 00 min");
 }

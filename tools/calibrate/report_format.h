@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -24,13 +25,15 @@ inline std::string pValue(const nlohmann::json& v) {
 /// Seconds as "42 s", "12 min 29 s", "1 h 02 min".
 inline std::string duration(double seconds) {
   char b[64];
-  const long s = static_cast<long>(seconds + 0.5);
+  const long s = std::lround(seconds);
   if (seconds < 59.5)
     std::snprintf(b, sizeof b, seconds < 9.95 ? "%.1f s" : "%.0f s", seconds);
   else if (s < 3600)
     std::snprintf(b, sizeof b, "%ld min %02ld s", s / 60, s % 60);
-  else
-    std::snprintf(b, sizeof b, "%ld h %02ld min", s / 3600, (s % 3600 + 30) / 60 == 60 ? 59 : (s % 3600 + 30) / 60);
+  else {
+    const long minutes = std::lround(seconds / 60);
+    std::snprintf(b, sizeof b, "%ld h %02ld min", minutes / 60, minutes % 60);
+  }
   return b;
 }
 

@@ -12,7 +12,6 @@ namespace repose::cli {
 
 using nlohmann::json;
 using report_format::duration;
-using report_format::num;
 
 namespace {
 
