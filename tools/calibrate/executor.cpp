@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <limits>
 #include <map>
 #include <regex>
 #include <stdexcept>
@@ -70,7 +72,12 @@ std::vector<int> executeLocal(const fs::path& manifest, const std::vector<int>& 
   const auto exe = reposeExecutable(o);
   const auto m = readManifest(manifest);
   const RunStore store(m.workdir);
-  std::map<pid_t, int> running;
+  using Clock = std::chrono::steady_clock;
+  struct Running {
+    int index;
+    Clock::time_point started;
+  };
+  std::map<pid_t, Running> running;
   std::vector<int> failed;
   auto reapOne = [&] {
     int status = 0;
@@ -80,8 +87,12 @@ std::vector<int> executeLocal(const fs::path& manifest, const std::vector<int>& 
     const auto it = running.find(pid);
     if (it == running.end()) return;
     stopForwardingTo(pid);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) failed.push_back(it->second);
+    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (!ok) failed.push_back(it->second.index);
+    const double wall = std::chrono::duration<double>(Clock::now() - it->second.started).count();
+    const int index = it->second.index;
     running.erase(it);
+    if (o.runEnded) o.runEnded(index, ok, wall);
   };
   for (const int i : indices) {
     while (static_cast<int>(running.size()) >= std::max(1, o.jobs)) reapOne();
@@ -89,7 +100,7 @@ std::vector<int> executeLocal(const fs::path& manifest, const std::vector<int>& 
     const auto dir = store.runDir(m.hashes.at(static_cast<std::size_t>(i)));
     fs::create_directories(dir);
     const pid_t pid = spawnRunPoint(exe, manifest, i, dir / "log.txt", o.threadsPerRun);
-    running.emplace(pid, i);
+    running.emplace(pid, Running{i, Clock::now()});
     forwardInterruptsTo(pid);
   }
   while (!running.empty()) reapOne();
@@ -142,8 +153,16 @@ std::vector<int> executeSlurm(const fs::path& manifest, const std::vector<int>& 
   if (!run.started || run.exitCode == 127)
     throw std::runtime_error("sbatch is not available (install Slurm or use --executor local)");
   std::vector<int> failed;
-  for (const int i : indices)
-    if (!store.isDone(m.hashes.at(static_cast<std::size_t>(i)))) failed.push_back(i);
+  for (const int i : indices) {
+    const auto& hash = m.hashes.at(static_cast<std::size_t>(i));
+    const bool done = store.isDone(hash);
+    if (!done) failed.push_back(i);
+    if (!o.runEnded) continue;
+    const auto result = done ? store.result(hash) : std::nullopt;
+    const double wall = result && (*result)["wall_s"].is_number() ? (*result)["wall_s"].get<double>()
+                                                                  : std::numeric_limits<double>::quiet_NaN();
+    o.runEnded(i, done, wall);
+  }
   if (failed.size() == indices.size() && run.exitCode != 0 && !InterruptGuard::flag().load()) {
     while (!run.output.empty() && (run.output.back() == '\n' || run.output.back() == '\r')) run.output.pop_back();
     throw std::runtime_error("Slurm job array for stage " + m.stage + " failed: " + run.output);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,10 @@ struct ExecutorOptions {
   int threadsPerRun = 1;                            ///< OpenMP threads for each run (Slurm: --cpus-per-task)
   std::string slurmPartition;                       ///< empty = the cluster's default
   std::filesystem::path repose = "/proc/self/exe";  ///< the repose executable the runs call
+  /// Called as each run ends: its manifest index, whether it finished (exit 0) and its wall time
+  /// in seconds (local: from its start to its end; Slurm: its result.json's wall_s, NaN without
+  /// one, all called once the job array has ended).
+  std::function<void(int index, bool finished, double wallSeconds)> runEnded;
 };
 
 /// Throws, naming `what` (e.g. the config key), unless `partition` is a Slurm partition name

@@ -125,7 +125,12 @@ class Calibration {
   void execute(const std::string& stage, const fs::path& manifest, const std::vector<int>& pending,
                const std::vector<std::string>& hashes) {
     if (progress_.stageStarted) progress_.stageStarted(stage, pending.size(), hashes.size());
-    executeRuns(manifest, pending, o_.executor);
+    ExecutorOptions executor = o_.executor;
+    if (progress_.runEnded)
+      executor.runEnded = [&](int index, bool finished, double wallSeconds) {
+        progress_.runEnded(stage, static_cast<std::size_t>(index), finished, wallSeconds);
+      };
+    executeRuns(manifest, pending, executor);
     if (!InterruptGuard::flag().load()) return;
     std::size_t done = 0;
     for (const auto& h : hashes) done += store_.isDone(h) ? 1 : 0;

@@ -26,6 +26,9 @@ struct CalibrationOptions {
 struct CalibrationProgress {
   /// A stage has `pending` of its `total` runs to do, about to be executed.
   std::function<void(const std::string& stage, std::size_t pending, std::size_t total)> stageStarted;
+  /// A run of the stage that started ended, as the executor saw it: its index in the stage,
+  /// whether it finished, and its wall time in seconds (NaN where the executor cannot tell).
+  std::function<void(const std::string& stage, std::size_t index, bool finished, double wallSeconds)> runEnded;
   /// A run of a stage failed (the calibration goes on without it when the config says so).
   std::function<void(const std::string& stage, std::size_t index, const std::string& run, const std::string& error)>
       runFailed;
