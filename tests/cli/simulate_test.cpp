@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -374,6 +375,39 @@ TEST_CASE("simulate: a name that is not a plain label is refused, without a name
   CHECK(readWhole(dir / "cwd" / "err.txt") ==
         "repose: error: my-heap-out already holds a result.json; choose another --out, or --resume\n");
   CHECK_FALSE(fs::exists(dir / "cwd" / "sh361-out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("simulate: the summary shows the image angle of the views next to the geometric one, and the warnings") {
+  const auto dir = scratch("summary");
+  const auto cfg = tinyConfig(dir, {{"camera", {{"views", 2}, {"azimuths_deg", nullptr}}}});
+  const auto out = dir / "out";
+  const auto r = runRepose("simulate '" + cfg.string() + "' --out '" + out.string() + "' --threads 1");
+  REQUIRE_MESSAGE(r.exitCode == 0, r.err);
+  const json res = json::parse(readWhole(out / "result.json"));
+  char geometric[64];
+  std::snprintf(geometric, sizeof geometric, "mean %.2f°", res["geometric"]["mean_deg"].get<double>());
+  CHECK(r.out.find(std::string("geometric repose angle: left ")) != std::string::npos);
+  CHECK(r.out.find(geometric) != std::string::npos);
+  const json& image = res["image"];
+  if (image.contains("error")) {
+    CHECK(r.out.find("image repose angle: not measured (" + image["error"].get<std::string>() + ")") !=
+          std::string::npos);
+  } else {
+    char line[160];
+    std::snprintf(line, sizeof line, "image repose angle: mean %.2f° over 2 views (SD %.2f°, SE %.2f°, span %.2f°)",
+                  image["mean_deg"].get<double>(), image["sd_deg"].get<double>(), image["se_deg"].get<double>(),
+                  image["span_deg"].get<double>());
+    CHECK(r.out.find(line) != std::string::npos);
+    for (const auto& v : image["views"])
+      for (const auto& w : v["warnings"]) CHECK(r.out.find(w.get<std::string>()) != std::string::npos);
+  }
+  for (const auto& w : res["warnings"]) CHECK(r.out.find("warning: " + w.get<std::string>()) != std::string::npos);
+  // Unrendered, the summary says so rather than leaving the image angle out.
+  const auto plain = runRepose("simulate '" + cfg.string() + "' --out '" + (dir / "plain").string() +
+                               "' --threads 1 --set output.render=false");
+  REQUIRE_MESSAGE(plain.exitCode == 0, plain.err);
+  CHECK(plain.out.find("image repose angle: not rendered (output/render is false)") != std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -75,6 +76,26 @@ void removeIfNoFiles(const fs::path& dir) {
   if (!ec) fs::remove_all(dir, ec);
 }
 
+// The rendered views' angle beside the geometric one, with each view's fit warnings: the image
+// angle is what a calibration on photos compares, and a view that fits badly says why it differs.
+void printImageAngle(const nlohmann::json& result) {
+  if (!result.contains("image")) {
+    std::printf("image repose angle: not rendered (output/render is false)\n");
+    return;
+  }
+  const auto& image = result["image"];
+  if (image.contains("error")) {
+    std::printf("image repose angle: not measured (%s)\n", image["error"].get<std::string>().c_str());
+    return;
+  }
+  const auto number = [&](const char* key) { return image[key].is_number() ? image[key].get<double>() : std::nan(""); };
+  std::printf("image repose angle: mean %.2f° over %zu views (SD %.2f°, SE %.2f°, span %.2f°)\n", number("mean_deg"),
+              image["n_views"].get<std::size_t>(), number("sd_deg"), number("se_deg"), number("span_deg"));
+  for (const auto& v : image["views"])
+    for (const auto& w : v["warnings"])
+      std::printf("warning: view at %g°: %s\n", v["azimuth_deg"].get<double>(), w.get<std::string>().c_str());
+}
+
 void runSimulate(const SimulateOptions& o) {
   const HeapConfig config = loadConfig(o);
   const fs::path out = o.out.empty() ? fs::path(config.name + "-out") : fs::path(o.out);
@@ -121,6 +142,7 @@ void runSimulate(const SimulateOptions& o) {
   std::printf("geometric repose angle: left %.2f°, right %.2f°, mean %.2f° (SD over slices %.2f°)\n",
               g["left_deg"].get<double>(), g["right_deg"].get<double>(), g["mean_deg"].get<double>(),
               g["sd_deg"].get<double>());
+  printImageAngle(result);
   for (const auto& w : result["warnings"]) std::printf("warning: %s\n", w.get<std::string>().c_str());
   std::printf("results in %s\n", (out / "result.json").c_str());
 }
