@@ -84,6 +84,10 @@ TEST_CASE("repose timestep --json gives the time step") {
   const auto r = runRepose("timestep --radius-mm 1 --json");
   REQUIRE(r.exitCode == 0);
   const auto j = nlohmann::json::parse(r.out);
-  CHECK(j["rayleigh_s"].get<double>() == doctest::Approx(2.4706e-5).epsilon(1e-4));
-  CHECK(j["dt_s"].get<double>() == doctest::Approx(0.2 * j["rayleigh_s"].get<double>()));
+  // pi r sqrt(rho / G) / (0.1631 nu + 0.8766) at the SH361 defaults, relative to its size
+  // (doctest's default scale of 1 would let any value below 1e-4 s pass).
+  CHECK(j["rayleigh_time_step_s"].get<double>() == doctest::Approx(2.4939957e-5).epsilon(1e-7).scale(0));
+  CHECK(j["smallest_radius_mm"] == 1.0);
+  CHECK(j["density_kg_m3"] == 461.5);
+  CHECK(j["time_step_s"].get<double>() == doctest::Approx(0.2 * j["rayleigh_time_step_s"].get<double>()));
 }

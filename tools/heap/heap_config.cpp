@@ -7,6 +7,7 @@
 
 #include "config_reader.h"
 #include "json_config.h"
+#include "material_file.h"
 
 namespace repose::cli {
 
@@ -16,6 +17,7 @@ namespace {
 // which cannot hold a heap from a 70 mm cylinder; 450 mm is taken (docs/CONFIG.md).
 constexpr const char* kDefaults = R"json({
   "name": null,
+  "material_file": null,
   "seed": {"template_file": null, "length_mm": 22.34, "width_mm": 9.30, "thickness_mm": 4.64, "spheres": 10},
   "seed_material": {"density_kg_m3": 461.5, "shear_modulus_pa": 8.4e6, "poisson_ratio": 0.35},
   "steel_material": {"density_kg_m3": 7850, "shear_modulus_pa": 8.2e10, "poisson_ratio": 0.28},
@@ -103,14 +105,28 @@ HeapExtentBounds heapExtentBounds(const HeapConfig& c) {
   return {std::max(radius, coneRadius(60)), coneRadius(10) * tanDeg(10)};
 }
 
+// `repose simulate material.json`: the material file is not a heap config, but a heap config
+// can name it.
+void refuseMaterialFileAsConfig(const nlohmann::json& user, const std::string& origin) {
+  if (user.is_object() && user.contains("format") && user["format"] == "repose-material/1")
+    throw std::runtime_error(origin +
+                             ": is a material file (repose-material/1), not a heap config; name it in a "
+                             "heap config's \"material_file\" key (docs/CONFIG.md)");
+}
+
 }  // namespace
 
 HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin, const std::filesystem::path& baseDir,
                            const std::vector<std::string>& overrides, const std::string& defaultLabel) {
   refuseMovedCameraKeys(user, origin);
+  refuseMaterialFileAsConfig(user, origin);
   const nlohmann::json j =
-      applyOverrides(heapConfigDefaults(), overlayConfig(heapConfigDefaults(), user, origin), overrides);
+      applyOverrides(heapConfigDefaults(),
+                     overlayConfig(heapConfigDefaults(), withMaterialFile(user, origin, baseDir), origin), overrides);
   const ConfigReader r{j, origin};
+  if (!r.isNull("/material_file"))
+    r.fail("/material_file",
+           "is read from the config file, where its path is relative to the config; --set cannot give it");
   HeapConfig c;
   c.json = j;
   c.origin = origin;
