@@ -77,7 +77,7 @@ TEST_CASE("measure command: JSON results and Table-5 summary of a batch") {
     means.push_back(e["mean_deg"].get<double>());
   }
   CHECK(j["results"][1]["plate_found"] == true);
-  CHECK(j["results"][0].contains("heap_height_mm") == false);
+  CHECK(j["results"][0].contains("height_mm") == false);
   const auto stats = doe::describe(means);
   CHECK(j["summary"]["n"] == 3);
   CHECK(j["summary"]["failed"] == 0);
@@ -151,8 +151,7 @@ TEST_CASE("measure command: directories, overlays, debug stages and millimetres"
   const auto j = nlohmann::json::parse(r.out);
   REQUIRE(j["results"].size() == 2);
   CHECK(j["results"][0]["file"].get<std::string>().find("h1.png") != std::string::npos);
-  CHECK(j["results"][0]["heap_height_mm"].get<double>() ==
-        doctest::Approx(j["results"][0]["heap_height_px"].get<double>() / 5));
+  CHECK(j["results"][0]["height_mm"].get<double>() == doctest::Approx(j["results"][0]["height_px"].get<double>() / 5));
   for (const char* stem : {"h1", "h2"}) {
     CHECK(image::readPhoto(s.dir / "ov" / (std::string(stem) + ".overlay.png")).size() == cv::Size(640, 480));
     for (const char* stage :

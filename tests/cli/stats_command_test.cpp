@@ -44,7 +44,7 @@ TEST_CASE("repose stats shapiro: Table 14's simulated angles give R's W and p") 
   const auto j = runJson("stats shapiro " + kTable14 + " --column SH361_sim_deg --column SH363_sim_deg");
   CHECK(j["test"] == "shapiro_wilk");
   REQUIRE(j["results"].size() == 2);
-  CHECK(j["results"][0]["sample"] == "SH361_sim_deg");
+  CHECK(j["results"][0]["name"] == "SH361_sim_deg");
   CHECK(j["results"][0]["W"].get<double>() == doctest::Approx(0.896856671910465).epsilon(1e-9));  // R shapiro.test
   CHECK(j["results"][0]["p"].get<double>() == doctest::Approx(0.392757042360784).epsilon(1e-9));
   CHECK(j["results"][1]["W"].get<double>() == doctest::Approx(0.899748257610993).epsilon(1e-9));
@@ -121,8 +121,8 @@ TEST_CASE("repose stats anova --group and outliers (Tukey, Mahalanobis) on a CSV
   CHECK(a["between"]["df"] == 2);
   CHECK(a["within"]["df"] == 6);
   REQUIRE(a["groups"].size() == 3);
-  CHECK(a["groups"][1]["label"] == "B");
-  CHECK(a["F"].get<double>() == doctest::Approx(a["between"]["MS"].get<double>() / a["within"]["MS"].get<double>()));
+  CHECK(a["groups"][1]["name"] == "B");
+  CHECK(a["F"].get<double>() == doctest::Approx(a["between"]["ms"].get<double>() / a["within"]["ms"].get<double>()));
 
   const auto t = runJson("stats outliers --values 1,2,3,4,5,6,7,8,9,30");
   CHECK(t["results"][0]["outliers"] == nlohmann::json::array({30.0}));

@@ -166,13 +166,14 @@ void runStatsAnova(const StatsOptions& o) {
     a = doe::oneWayAnova(groups, names);
   }
   auto source = [](const doe::OneWayAnova::Source& s, bool withMs) {
-    Json j{{"SS", s.sumOfSquares}, {"df", s.df}};
-    if (withMs) j["MS"] = s.meanSquare;
+    // Degrees of freedom of a one-way ANOVA are counts: whole numbers, as analyze's.
+    Json j{{"ss", s.sumOfSquares}, {"df", std::llround(s.df)}};
+    if (withMs) j["ms"] = s.meanSquare;
     return j;
   };
   Json groups = Json::array();
   for (const auto& g : a.groups)
-    groups.push_back({{"label", g.label},
+    groups.push_back({{"name", g.label},
                       {"n", g.n},
                       {"mean", g.mean},
                       {"variance", std::isfinite(g.variance) ? Json(g.variance) : Json(nullptr)}});
@@ -182,8 +183,8 @@ void runStatsAnova(const StatsOptions& o) {
          {"total", source(a.total, false)},
          {"F", a.F},
          {"p", a.p},
-         {"r_squared", a.rSquared},
-         {"resid_sd", a.residualSd},
+         {"r2", a.rSquared},
+         {"residual_sd", a.residualSd},
          {"groups", groups}};
   printStatsResult("One-way ANOVA", j, o.json);
 }

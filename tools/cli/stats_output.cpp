@@ -34,16 +34,15 @@ void printObject(const nlohmann::ordered_json& o, int indent) {
     if (!v.is_object() && !isTable(v)) width = std::max(width, k.size());
   const std::string pad(static_cast<std::size_t>(indent), ' ');
   for (const auto& [k, v] : o.items()) {
-    if (k == "test" || (indent > 2 && (k == "sample" || k == "name" || k == "label"))) continue;
+    if (k == "test" || (indent > 2 && k == "name")) continue;
     if (v.is_object()) {
       std::cout << pad << k << ":\n";
       printObject(v, indent + 2);
     } else if (isTable(v)) {
-      // Rows of a table are headed by their name ("sample", "name" or "label") when they have one.
+      // Rows of a table are headed by their sample's name when they have one.
       for (const auto& row : v) {
         std::string head = k;
-        for (const char* key : {"sample", "name", "label"})
-          if (row.contains(key)) head = row[key].get<std::string>();
+        if (row.contains("name")) head = row["name"].get<std::string>();
         std::cout << pad << head << ":\n";
         printObject(row, indent + 2);
       }

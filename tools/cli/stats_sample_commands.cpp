@@ -23,7 +23,7 @@ void perSample(const StatsOptions& o, const std::string& name, const std::string
                const std::function<Json(const NamedSample&)>& test) {
   Json j{{"test", name}, {"results", Json::array()}};
   for (const auto& s : readSamples(o.input)) {
-    Json r{{"sample", s.name}};
+    Json r{{"name", s.name}};
     r.update(test(s));
     j["results"].push_back(r);
   }

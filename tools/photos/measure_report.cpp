@@ -83,10 +83,10 @@ nlohmann::ordered_json measureReportJson(const std::vector<PhotoResult>& results
                                 {"mean_se_deg", m.meanSeDeg},
                                 {"left", sideJson(m.left)},
                                 {"right", sideJson(m.right)},
-                                {"heap_height_px", m.heightPx},
+                                {"height_px", m.heightPx},
                                 {"base_width_px", m.baseWidthPx}};
     if (pxPerMm) {
-      j["heap_height_mm"] = m.heightPx / *pxPerMm;
+      j["height_mm"] = m.heightPx / *pxPerMm;
       j["base_width_mm"] = m.baseWidthPx / *pxPerMm;
     }
     j["base_y_px"] = m.baseY;
@@ -113,8 +113,8 @@ std::string measureReportCsv(const std::vector<PhotoResult>& results, PxPerMm px
                                      "left_se_deg", "right_se_deg", "mean_se_deg"};
   for (const char* side : {"left", "right"})
     for (const char* column : {"_slope", "_r2", "_rms_px", "_points"}) header.push_back(std::string(side) + column);
-  header.insert(header.end(), {"heap_height_px", "base_width_px"});
-  if (pxPerMm) header.insert(header.end(), {"heap_height_mm", "base_width_mm"});
+  header.insert(header.end(), {"height_px", "base_width_px"});
+  if (pxPerMm) header.insert(header.end(), {"height_mm", "base_width_mm"});
   header.insert(header.end(), {"base_y_px", "plate_found", "warnings", "error"});
   std::ostringstream out;
   out << joined(header, ",") << '\n';

@@ -26,7 +26,7 @@ using PxPerMm = std::optional<double>;
 
 /// {"results":[...],"summary":{...}}: each result {"file","left_deg","right_deg","mean_deg","mean_se_deg",
 /// "left":{"angle_deg","angle_se_deg","slope","slope_se","intercept_px","r2","rms_px","points"},
-/// "right":{...},"heap_height_px","base_width_px",["heap_height_mm","base_width_mm"],
+/// "right":{...},"height_px","base_width_px",["height_mm","base_width_mm"],
 /// "base_y_px","apex_y_px","fit_window_y_px":[top,bottom],"plate_found","dark_heap","threshold",
 /// "warnings":[...]} or {"file","error"}; summary {"n","failed","left_deg"|"right_deg"|"mean_deg":
 /// {"n","mean","sd","min","max"}} (sd null for n < 2, all null for n = 0).
