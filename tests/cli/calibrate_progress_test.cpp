@@ -1,6 +1,7 @@
 // repose calibrate's progress: the time-left arithmetic, and the log a calibration writes when
 // stderr is not a terminal (one line per run, then the calibrated values and the verdict).
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -52,6 +53,50 @@ TEST_CASE("calibrate progress: durations and the stage line") {
   CHECK(progressLine(t, 20.0, 2) == "screening: 5/9 runs done, 1 failed, last 14 s, mean 12 s, about 18 s left");
   t.finished += 3;
   CHECK(progressLine(t, 20.0, 2) == "screening: 8/9 runs done, 1 failed, last 14 s, mean 12 s");
+}
+
+// What the printer wrote into a temporary file.
+std::string printed(std::FILE* f) {
+  std::fflush(f);
+  std::rewind(f);
+  std::string text;
+  for (int c = std::fgetc(f); c != EOF; c = std::fgetc(f)) text += static_cast<char>(c);
+  std::fclose(f);
+  return text;
+}
+
+TEST_CASE("calibrate progress: a terminal gets one line rewritten in place, a log a line per run") {
+  std::FILE* terminal = std::tmpfile();
+  REQUIRE(terminal);
+  {
+    repose::cli::CalibrationProgressPrinter p(terminal, true, "local", 2);
+    p.stageStarted("ascent", 2, 3);
+    p.runEnded("ascent", true, 10.0);
+    p.runEnded("ascent", true, 20.0);
+    p.stageStarted("verification", 2, 2);
+    p.runEnded("verification", false, 1.0);
+  }
+  CHECK(printed(terminal) ==
+        "ascent: 2 of 3 runs to do (local, 2 at a time)\n"
+        "\rascent: 1/3 runs done"
+        "\rascent: 2/3 runs done, last 10 s, mean 10 s, about 10 s left"
+        "\rascent: 3/3 runs done, last 20 s, mean 15 s                 \n"
+        "verification: 2 of 2 runs to do (local, 2 at a time)\n"
+        "\rverification: 0/2 runs done, about 15 s left (from the previous stage's runs)"
+        "\rverification: 0/2 runs done, 1 failed, about 15 s left (from the previous stage's runs)\n");
+
+  std::FILE* log = std::tmpfile();
+  REQUIRE(log);
+  {
+    repose::cli::CalibrationProgressPrinter p(log, false, "slurm", 0);
+    p.stageStarted("screening", 2, 2);
+    p.runEnded("screening", true, std::nan(""));
+    p.runEnded("screening", true, 30.0);
+  }
+  CHECK(printed(log) ==
+        "screening: 2 of 2 runs to do (slurm)\n"
+        "screening: 1/2 runs done\n"
+        "screening: 2/2 runs done, last 30 s, mean 30 s\n");
 }
 
 TEST_CASE("calibrate: a log (stderr not a terminal) has a line per run, then the calibrated values") {
