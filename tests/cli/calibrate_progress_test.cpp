@@ -136,10 +136,10 @@ TEST_CASE("calibrate: a log (stderr not a terminal) has a line per run, then the
         std::string::npos);
   CHECK(r.out.find("Welch t test: means ") != std::string::npos);
 
-  // A rerun has no run to do, counts none, and still ends with the values.
+  // A rerun has no run to do, says so per stage, counts none, and still ends with the values.
   r = calibrate(dir, tinyCalibration(), work);
   REQUIRE(r.exitCode == 0);
-  CHECK(r.err.find("runs done") == std::string::npos);
+  CHECK(r.err == "ascent: all 3 runs finished earlier\nverification: all 2 runs finished earlier\n");
   CHECK(r.out.find("calibrated values") != std::string::npos);
   fs::remove_all(dir);
 }

@@ -90,7 +90,10 @@ class Calibration {
       planned_ = PlannedStage{manifest, pending.size()};
       return std::nullopt;
     }
-    if (!pending.empty()) execute(stage, manifest, pending, hashes);
+    if (!pending.empty())
+      execute(stage, manifest, pending, hashes);
+    else if (progress_.stageDoneEarlier)
+      progress_.stageDoneEarlier(stage, hashes.size());
     std::vector<std::optional<FinishedRun>> y;
     json failures = json::array();
     for (std::size_t i = 0; i < hashes.size(); ++i) {

@@ -26,6 +26,8 @@ struct CalibrationOptions {
 struct CalibrationProgress {
   /// A stage has `pending` of its `total` runs to do, about to be executed.
   std::function<void(const std::string& stage, std::size_t pending, std::size_t total)> stageStarted;
+  /// Every one of a stage's `total` runs had finished before this call: nothing to execute.
+  std::function<void(const std::string& stage, std::size_t total)> stageDoneEarlier;
   /// A run of the stage that started ended, as the executor saw it: its index in the stage,
   /// whether it finished, and its wall time in seconds (NaN where the executor cannot tell).
   std::function<void(const std::string& stage, std::size_t index, bool finished, double wallSeconds)> runEnded;

@@ -80,6 +80,12 @@ void CalibrationProgressPrinter::runEnded(const std::string& stage, bool finishe
   std::fflush(out_);
 }
 
+void CalibrationProgressPrinter::stageDoneEarlier(const std::string& stage, std::size_t total) {
+  breakLine();
+  std::fprintf(out_, "%s: all %zu runs finished earlier\n", stage.c_str(), total);
+  std::fflush(out_);
+}
+
 // The padding blanks out what is left of a longer line before it.
 void CalibrationProgressPrinter::show(const std::string& line) {
   const std::size_t padding = lineOpen_ && shownLength_ > line.size() ? shownLength_ - line.size() : 0;

@@ -46,6 +46,7 @@ class CalibrationProgressPrinter {
 
   void stageStarted(const std::string& stage, std::size_t pending, std::size_t total);
   void runEnded(const std::string& stage, bool finished, double wallSeconds);
+  void stageDoneEarlier(const std::string& stage, std::size_t total);
   /// Ends the live line, so that what is printed next starts on a line of its own.
   void breakLine();
 

@@ -116,6 +116,9 @@ void runCalibrate(const CalibrateOptions& o) {
     progress.stageStarted = [&](const std::string& stage, std::size_t pending, std::size_t total) {
       printer.stageStarted(stage, pending, total);
     };
+    progress.stageDoneEarlier = [&](const std::string& stage, std::size_t total) {
+      printer.stageDoneEarlier(stage, total);
+    };
     progress.runEnded = [&](const std::string& stage, std::size_t, bool finished, double wallSeconds) {
       printer.runEnded(stage, finished, wallSeconds);
     };
