@@ -43,6 +43,7 @@ TEST_CASE("material file: repose material -> simulate (material_file) -> timeste
   const json result = json::parse(r.out);
   const json& used = result["config"];
   CHECK(used["material_file"].is_null());
+  CHECK(result["material_file"] == (dir / "material.json").string());  // where the values came from
   CHECK(used["seed_material"]["density_kg_m3"] == material["density_kg_m3"]);
   CHECK(used["seed_material"]["shear_modulus_pa"] == material["shear_modulus_pa"]);
   CHECK(used["seed_material"]["poisson_ratio"] == material["poisson_ratio"]);

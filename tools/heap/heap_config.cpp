@@ -130,6 +130,8 @@ HeapConfig parseHeapConfig(const nlohmann::json& user, const std::string& origin
   HeapConfig c;
   c.json = j;
   c.origin = origin;
+  if (user.contains("material_file") && user["material_file"].is_string())
+    c.materialFile = baseDir / user["material_file"].get<std::string>();
   c.name = r.isNull("/name") ? defaultLabel : r.text("/name");
   if (!isPlainLabel(c.name))
     r.fail("/name",

@@ -42,6 +42,8 @@ struct HeapConfig {
   std::string origin;  ///< the config's file (or what stands for it), for messages
   // Seed shape: a template file from `repose shape`, or a parametric seed of these sizes.
   std::optional<std::filesystem::path> seedTemplateFile;  ///< resolved against the config's folder
+  /// The material file the config named (resolved against its folder); its values are in `json`.
+  std::optional<std::filesystem::path> materialFile;
   double seedLengthMm = 0, seedWidthMm = 0, seedThicknessMm = 0;
   int seedSpheres = 0;                        ///< spheres per seed for the parametric shape, 5…300
   dem::MaterialDef seed, steel;               ///< Table 6; density and G within the plausible ranges above

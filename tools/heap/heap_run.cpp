@@ -486,6 +486,7 @@ json HeapTest::runStages() {
   fs::create_directories(ctl_.outDir);
   if (!scene_) {
     result_ = {{"repose_version", REPOSE_VERSION}, {"config", c_.json}, {"stages", json::array()}};
+    if (c_.materialFile) result_["material_file"] = c_.materialFile->string();
     if (!restartedWhy.empty()) warnings_.push_back(restartedWhy + "; the run was started again from the fill");
   }
   if (c_.vtkSeries) {
