@@ -95,7 +95,10 @@ class Calibration {
       return std::nullopt;
     }
     const auto stageStart = std::chrono::steady_clock::now();
-    if (!pending.empty()) execute(stage, manifest, pending, hashes);
+    if (!pending.empty())
+      execute(stage, manifest, pending, hashes);
+    else if (progress_.stageDoneEarlier)
+      progress_.stageDoneEarlier(stage, hashes.size());
     timing_.addStage(stage, hashes, pending, secondsSince(stageStart));
     std::vector<std::optional<FinishedRun>> y;
     json failures = json::array();
@@ -131,7 +134,12 @@ class Calibration {
   void execute(const std::string& stage, const fs::path& manifest, const std::vector<int>& pending,
                const std::vector<std::string>& hashes) {
     if (progress_.stageStarted) progress_.stageStarted(stage, pending.size(), hashes.size());
-    executeRuns(manifest, pending, o_.executor);
+    ExecutorOptions executor = o_.executor;
+    if (progress_.runEnded)
+      executor.runEnded = [&](int index, bool finished, double wallSeconds) {
+        progress_.runEnded(stage, static_cast<std::size_t>(index), finished, wallSeconds);
+      };
+    executeRuns(manifest, pending, executor);
     if (!InterruptGuard::flag().load()) return;
     std::size_t done = 0;
     for (const auto& h : hashes) done += store_.isDone(h) ? 1 : 0;
