@@ -95,7 +95,8 @@ TEST_CASE(
   const std::string err = readWhole(errFile);
   CHECK_MESSAGE(err.find("repose: error: interrupted by SIGINT in stage ") != std::string::npos, err);
   CHECK(err.find("rerun the same command to continue") != std::string::npos);
-  CHECK(processesNaming(work.string()) == 0);  // its runs ended with it
+  CHECK_MESSAGE(err.find("failed") == std::string::npos, err);  // the progress lines count no stopped run as failed
+  CHECK(processesNaming(work.string()) == 0);                   // its runs ended with it
   // The run that was part-way saved its state when the signal reached it.
   int interrupted = 0;
   for (const auto& e : fs::directory_iterator(work / "runs")) {

@@ -92,7 +92,8 @@ std::vector<int> executeLocal(const fs::path& manifest, const std::vector<int>& 
     const double wall = std::chrono::duration<double>(Clock::now() - it->second.started).count();
     const int index = it->second.index;
     running.erase(it);
-    if (o.runEnded) o.runEnded(index, ok, wall);
+    // A run an interrupt stopped saved its stage: it is neither finished nor failed.
+    if (o.runEnded && (ok || !InterruptGuard::flag().load())) o.runEnded(index, ok, wall);
   };
   for (const int i : indices) {
     while (static_cast<int>(running.size()) >= std::max(1, o.jobs)) reapOne();
@@ -157,7 +158,7 @@ std::vector<int> executeSlurm(const fs::path& manifest, const std::vector<int>& 
     const auto& hash = m.hashes.at(static_cast<std::size_t>(i));
     const bool done = store.isDone(hash);
     if (!done) failed.push_back(i);
-    if (!o.runEnded) continue;
+    if (!o.runEnded || (!done && InterruptGuard::flag().load())) continue;
     const auto result = done ? store.result(hash) : std::nullopt;
     const double wall = result && (*result)["wall_s"].is_number() ? (*result)["wall_s"].get<double>()
                                                                   : std::numeric_limits<double>::quiet_NaN();
