@@ -16,10 +16,21 @@ namespace {
 
 const std::string kData = std::string(REPOSE_TEST_DATA_DIR) + "/wang2022/";
 
+// One folder per test process (ctest runs each case in its own), removed when the process ends.
+struct ScratchDir {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / ("repose-doe-cli-" + std::to_string(::getpid()));
+  ScratchDir() { std::filesystem::create_directories(dir); }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+};
+
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("repose-doe-cli-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir / name;
+  static const ScratchDir scratchDir;
+  return scratchDir.dir / name;
 }
 
 void writeText(const std::filesystem::path& p, const std::string& text) {
