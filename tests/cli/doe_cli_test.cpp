@@ -11,26 +11,15 @@
 
 #include "csv_table.h"
 #include "run_command.h"
+#include "scratch_dir.h"
 
 namespace {
 
 const std::string kData = std::string(REPOSE_TEST_DATA_DIR) + "/wang2022/";
 
-// One folder per test process (ctest runs each case in its own), removed when the process ends.
-struct ScratchDir {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / ("repose-doe-cli-" + std::to_string(::getpid()));
-  ScratchDir() { std::filesystem::create_directories(dir); }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(dir, ec);
-  }
-};
-
 std::filesystem::path scratch(const std::string& name) {
-  static const ScratchDir scratchDir;
-  return scratchDir.dir / name;
+  static const ScratchDir dir("repose-doe-cli-");
+  return dir.path() / name;
 }
 
 void writeText(const std::filesystem::path& p, const std::string& text) {

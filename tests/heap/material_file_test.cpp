@@ -1,6 +1,5 @@
 // A heap config's /material_file: the values of `repose material`'s file fill the heap config's
 // keys unless the config sets them; bad input names the file and the key.
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -12,6 +11,7 @@
 
 #include "heap_config.h"
 #include "material_file.h"
+#include "scratch_dir.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -33,9 +33,8 @@ json materialFile() {
 }
 
 fs::path scratchDir() {
-  const auto dir = fs::temp_directory_path() / ("repose-material-file-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
+  static const ScratchDir dir("repose-material-file-");
+  return dir.path();
 }
 
 fs::path writeMaterial(const json& m, const std::string& name = "material.json") {
