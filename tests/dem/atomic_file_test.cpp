@@ -1,5 +1,3 @@
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -13,27 +11,12 @@
 #include "repose/dem/atomic_file.h"
 #include "repose/dem/output.h"
 #include "repose/dem/scenarios.h"
+#include "scratch_dir.h"
 
 namespace fs = std::filesystem;
 using namespace repose;
 
 namespace {
-
-// A fresh directory per test case and process, removed when the case ends.
-struct ScratchDir {
-  fs::path path;
-  explicit ScratchDir(const std::string& name)
-      : path(fs::temp_directory_path() / ("repose-dem-" + name + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~ScratchDir() { fs::remove_all(path); }
-  std::size_t entries() const {
-    std::size_t n = 0;
-    for ([[maybe_unused]] const auto& e : fs::directory_iterator(path)) ++n;
-    return n;
-  }
-};
 
 dem::World smallBed() {
   dem::BedDef def;
@@ -44,16 +27,16 @@ dem::World smallBed() {
 }  // namespace
 
 TEST_CASE("dem atomic file: a file or directory named <path>.tmp is left alone and the write succeeds") {
-  const ScratchDir dir("atomic-tmp-name");
+  const ScratchDir dir("repose-dem-atomic-tmp-name-");
   const dem::World world = smallBed();
   // A directory where a fixed temporary name would be opened.
-  const fs::path csv = dir.path / "state.csv";
+  const fs::path csv = dir.path() / "state.csv";
   fs::create_directory(csv.string() + ".tmp");
   dem::writeSpheresCsv(world, csv.string());
   CHECK(readWhole(csv).rfind("x,y,z,radius,vx,vy,vz,clump\n", 0) == 0);
   CHECK(fs::is_directory(csv.string() + ".tmp"));
   // A file another writer is filling under that name.
-  const fs::path restart = dir.path / "state.restart";
+  const fs::path restart = dir.path() / "state.restart";
   const fs::path other = restart.string() + ".tmp";
   std::ofstream(other) << "another writer's bytes";
   world.saveRestart(restart.string());
@@ -63,8 +46,8 @@ TEST_CASE("dem atomic file: a file or directory named <path>.tmp is left alone a
 }
 
 TEST_CASE("dem atomic file: a write that throws leaves the old file and no temporary") {
-  const ScratchDir dir("atomic-throw");
-  const fs::path file = dir.path / "out.txt";
+  const ScratchDir dir("repose-dem-atomic-throw-");
+  const fs::path file = dir.path() / "out.txt";
   dem::writeFileAtomically(file, "old");
   CHECK_THROWS_WITH_AS(dem::writeFileAtomically(file,
                                                 [](std::ostream& out) {
@@ -77,8 +60,8 @@ TEST_CASE("dem atomic file: a write that throws leaves the old file and no tempo
 }
 
 TEST_CASE("dem atomic file: threads writing one path each leave a whole file and no temporary") {
-  const ScratchDir dir("atomic-threads");
-  const fs::path file = dir.path / "shared.txt";
+  const ScratchDir dir("repose-dem-atomic-threads-");
+  const fs::path file = dir.path() / "shared.txt";
   const std::size_t size = 1 << 16;
   const int threads = 4, writes = 25;
   std::vector<std::string> contents;
@@ -103,14 +86,14 @@ TEST_CASE("dem atomic file: threads writing one path each leave a whole file and
 }
 
 TEST_CASE("dem atomic file: errors name the path and the reason") {
-  const ScratchDir dir("atomic-errors");
-  CHECK_THROWS_WITH_AS(dem::writeFileAtomically(dir.path, "x"),
-                       (dir.path.string() + ": is a directory; give a file name").c_str(), std::runtime_error);
-  const fs::path plain = dir.path / "plain";
+  const ScratchDir dir("repose-dem-atomic-errors-");
+  CHECK_THROWS_WITH_AS(dem::writeFileAtomically(dir.path(), "x"),
+                       (dir.path().string() + ": is a directory; give a file name").c_str(), std::runtime_error);
+  const fs::path plain = dir.path() / "plain";
   dem::writeFileAtomically(plain, "x");
   CHECK_THROWS_WITH_AS(dem::writeFileAtomically(plain / "below.txt", "y"),
                        (plain.string() + ": cannot create directory: Not a directory").c_str(), std::runtime_error);
   // Parent directories are created.
-  dem::writeFileAtomically(dir.path / "a" / "b" / "c.txt", "z");
-  CHECK(readWhole(dir.path / "a" / "b" / "c.txt") == "z");
+  dem::writeFileAtomically(dir.path() / "a" / "b" / "c.txt", "z");
+  CHECK(readWhole(dir.path() / "a" / "b" / "c.txt") == "z");
 }
