@@ -225,10 +225,12 @@ TEST_CASE("calibrate: every bundled calibrate sample is a valid config (--plan w
     const auto r = runRepose("calibrate '" + e.path().string() + "' --workdir '" + workdir.string() + "' --plan");
     INFO(name, ": ", r.err);
     CHECK(r.exitCode == 0);
-    CHECK(fs::exists(workdir / "manifests" / "screening.json"));
+    // The paper's strategy starts with screening, the sequential one with its initial design.
+    const bool sequential = json::parse(readWhole(e.path())).value("strategy", std::string()) == "sequential";
+    CHECK(fs::exists(workdir / "manifests" / (sequential ? "initial.json" : "screening.json")));
     ++checked;
   }
-  CHECK(checked >= 3);  // quick, SH361, SH363
+  CHECK(checked >= 4);  // quick, quick sequential, SH361, SH363
   fs::remove_all(dir);
 }
 

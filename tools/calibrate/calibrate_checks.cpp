@@ -22,7 +22,7 @@ namespace {
 // Bounds that keep a calibration to what a machine can run: far above any sensible plan,
 // low enough that a typo (a million repeats) is caught rather than queued.
 constexpr int kMaxReplicates = 100, kMaxCentrePoints = 100, kMaxSteps = 100, kMaxRepeats = 1000, kMaxRounds = 20;
-constexpr int kMaxJobs = 4096, kMaxThreads = 1024;
+constexpr int kMaxJobs = 4096, kMaxThreads = 1024, kMaxSequentialRuns = 10'000;
 constexpr int kMaxSeed = 2'147'483'647;
 // The box's corners are checked up to this many factors (2^10 heap configs, well under a second).
 constexpr std::size_t kMaxCornerFactors = 10;
@@ -201,6 +201,55 @@ class Checker {
     seedsApart();
   }
 
+  // The strategy, and the sequential one's settings (docs/SEQUENTIAL.md). After stages(), whose
+  // verification seeds the sequential runs' seeds must stay clear of.
+  void strategy() const {
+    c_.strategy = read_.oneOf("/strategy", {"paper", "sequential"});
+    if (c_.strategy != "sequential") return;
+    auto& s = c_.sequential;
+    if (read_.at("/sequential/factors").is_null()) {
+      s.factors.clear();
+      for (std::size_t i = 0; i < c_.factors.size(); ++i) s.factors.push_back(i);
+    } else {
+      s.factors = factorList("/sequential/factors");
+    }
+    const std::size_t k = s.factors.size();
+    s.noiseFromReplicates = read_.oneOf("/sequential/noise", {"replicates", "fit"}) == "replicates";
+    if (s.noiseFromReplicates) {
+      const json& r = read_.at("/sequential/replicates");
+      if (r.is_number_integer() && r.get<long long>() < 2 && r.get<long long>() >= 0)
+        bad("/sequential/replicates",
+            "the noise of a run is estimated from replicate fills, which needs at least 2 (got " + r.dump() +
+                "); or set /sequential/noise to \"fit\"");
+      s.replicates = replicates("/sequential/replicates");
+    } else {
+      s.replicates = static_cast<unsigned>(read_.integer("/sequential/replicates", 0, kMaxReplicates));
+    }
+    // The initial Latin hypercube: 2k + 2 points unless given, as a first look at every factor.
+    s.initialRuns = read_.at("/sequential/initial_runs").is_null()
+                        ? 2 * k + 2
+                        : count("/sequential/initial_runs", 2, kMaxSequentialRuns);
+    const std::size_t initial = s.initialRuns + s.replicates;
+    s.budget = count("/sequential/budget", 2, kMaxSequentialRuns);
+    if (s.budget < initial)
+      bad("/sequential/budget", std::to_string(s.budget) + " runs is less than the initial design's " +
+                                    std::to_string(initial) + " (" + std::to_string(s.initialRuns) +
+                                    " Latin-hypercube points and " + std::to_string(s.replicates) +
+                                    " replicate fills of the centre)");
+    s.batch = read_.at("/sequential/batch").is_null() ? 0 : count("/sequential/batch", 1, kMaxJobs);
+    s.probability = read_.within("/sequential/probability", 0, 1, true, true);
+    s.candidates = count("/sequential/candidates", 16, 100'000);
+    s.seed = static_cast<std::uint64_t>(read_.integer("/sequential/seed", 0, kMaxSeed));
+    // Every sequential run has its own fill seed, base_seed + its number, so that the heaps'
+    // scatter is independent from run to run as the surrogate's noise assumes.
+    const auto& v = c_.verification;
+    const unsigned last = c_.baseSeed + static_cast<unsigned>(s.budget) - 1;
+    if (!v.skip && v.firstSeed <= last && v.firstSeed + v.rounds * v.repeats > c_.baseSeed)
+      bad("/verification/first_seed", "the verification seeds overlap the sequential runs' seeds " +
+                                          std::to_string(c_.baseSeed) + "…" + std::to_string(last) +
+                                          " (base_seed and /sequential/budget)");
+  }
+
   // closest_to names factors, so its keys cannot be in the defaults.
   void solve() const {
     const json& closest = read_.at("/solve/closest_to");
@@ -341,6 +390,7 @@ void readCalibrateSettings(CalibrateConfig& config, const fs::path& file) {
   check.seeds();
   check.factors();
   check.stages();
+  check.strategy();
   check.solve();
   check.executor();
 }

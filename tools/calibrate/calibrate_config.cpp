@@ -27,6 +27,9 @@ const json& calibrateDefaults() {
     "factors": null,
     "seed_key": "/fill/random_seed",
     "base_seed": 1,
+    "strategy": "paper",
+    "sequential": {"factors": null, "initial_runs": null, "replicates": 4, "noise": "replicates", "batch": null,
+                   "budget": 40, "probability": 0.95, "candidates": 1024, "seed": 1},
     "screening": {"skip": false, "runs": 12, "center_points": 1, "replicates": 1, "alpha": 0.05, "significant": null},
     "ascent": {"skip": false, "steps": 5, "replicates": 1},
     "surface": {"skip": false, "design": "grid", "center_points": 0, "replicates": 1, "ranges": null},
@@ -59,7 +62,8 @@ void checkResponse(CalibrateConfig& c, const fs::path& file) {
     bad(file, "/response", "must be \"geometric\" or \"image\", got \"" + c.response + "\"");
   if (c.response != "image") return;
   const bool simulationRenders = c.simulation["output"]["render"].get<bool>();
-  const bool designRuns = !c.screening.skip || (!c.surface.ranges && !c.ascent.skip) || !c.surface.skip;
+  const bool designRuns =
+      c.strategy == "sequential" || !c.screening.skip || (!c.surface.ranges && !c.ascent.skip) || !c.surface.skip;
   if (designRuns && !simulationRenders)
     bad(file, "/response",
         "\"image\" needs rendered heaps, but the simulation does not render (output/render is false): set "

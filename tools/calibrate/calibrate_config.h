@@ -28,8 +28,10 @@ struct CalibrateConfig {
   std::vector<PhotoResult> targetPhotos;  ///< the photos measured for the target, when it came from photos
   std::string response;                   ///< "geometric" (result.json geometric/mean_deg) or "image"
   std::vector<CalibrationFactor> factors;
-  std::string seedKey;    ///< JSON pointer of the run's random seed
-  unsigned baseSeed = 1;  ///< the design runs' first common seed (common random numbers)
+  std::string seedKey;             ///< JSON pointer of the run's random seed
+  unsigned baseSeed = 1;           ///< the design runs' first common seed (common random numbers)
+  std::string strategy = "paper";  ///< "paper" (Wang et al.'s stages) or "sequential"
+  SequentialSettings sequential;
   ScreeningSettings screening;
   AscentSettings ascent;
   SurfaceSettings surface;

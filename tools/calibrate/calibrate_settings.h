@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -55,6 +56,20 @@ struct VerificationSettings {
   std::optional<bool> render;  ///< overrides the simulation's output/render for these runs
   unsigned rounds = 1;
   double tolerancePct = 2.0;
+};
+
+/// The sequential strategy (docs/SEQUENTIAL.md): a Gaussian-process surrogate and batches
+/// chosen to learn which settings give the target.
+struct SequentialSettings {
+  std::vector<std::size_t> factors;  ///< the factors searched (indices); the others stay at their centre
+  std::size_t initialRuns = 0;       ///< the initial Latin hypercube's points
+  unsigned replicates = 4;           ///< fills of the box's centre in the initial design, for the noise
+  std::size_t batch = 1;             ///< runs per step (the executor's jobs unless given)
+  std::size_t budget = 40;           ///< the most runs before verification, the initial design's included
+  double probability = 0.95;         ///< stop once the chosen point is within the tolerance with this probability
+  std::size_t candidates = 1024;     ///< the space-filling settings the choices are made among
+  std::uint64_t seed = 1;            ///< of the Latin hypercubes and the fits' restarts
+  bool noiseFromReplicates = true;   ///< "noise": "replicates" (pooled) or "fit" (maximum likelihood)
 };
 
 }  // namespace repose::cli

@@ -12,12 +12,16 @@
 #include "calibration_gallery.h"
 #include "gnuplot.h"
 #include "parameter_names.h"
+#include "report_band.h"
+#include "report_design_table.h"
 #include "report_diagnostics.h"
 #include "report_format.h"
 #include "report_material.h"
 #include "report_plot.h"
 #include "report_provenance.h"
 #include "report_section.h"
+#include "report_sequential.h"
+#include "report_strategy.h"
 #include "report_summary.h"
 #include "report_uncertainty.h"
 #include "report_writer.h"
@@ -37,57 +41,6 @@ using report_format::pValue;
 
 // Design-Expert's level for the surface's ANOVA labels (the screening has its own alpha).
 constexpr double kSurfaceAlpha = 0.05;
-
-// The mean of a run's numbers over its replicate fills, skipping the fills not measured.
-json fillMean(const json& values) {
-  double sum = 0;
-  int n = 0;
-  for (const auto& v : values)
-    if (v.is_number()) sum += v.get<double>(), ++n;
-  return n ? json(sum / n) : json();
-}
-
-bool anyNumber(const json& runs, const char* key) {
-  return std::any_of(runs.begin(), runs.end(), [&](const json& r) {
-    const json& v = r.value(key, json::array());
-    return std::any_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); });
-  });
-}
-
-// The design's runs with the response the stage fitted and, beside it, the other angle and the
-// image angle's standard error over the views, so that the two can be compared run by run.
-Table designTable(const std::string& title, const json& design, const json& factors, const std::string& first = "run") {
-  Table t{title, {first}, {}};
-  for (const auto& f : design["factors"]) t.header.push_back(factorColumn(factors, f.get<std::string>()));
-  const json& runs = design["runs"];
-  const std::string response = design.value("response", "geometric");
-  const bool imageResponse = response == "image";
-  const bool withImage = anyNumber(runs, "image_deg");
-  // With replicate fills the angle is their mean, and the fills are listed beside it.
-  const bool replicated =
-      std::any_of(runs.begin(), runs.end(), [](const json& r) { return r.value("values", json::array()).size() > 1; });
-  const std::string mean = replicated ? "mean " : "";
-  t.header.push_back(mean + response + " angle [deg] (calibrated)");
-  if (replicated) t.header.push_back("replicate fills [deg]");
-  if (withImage) t.header.push_back(mean + "SE of the image angle over the views [deg]");
-  if (imageResponse || withImage) t.header.push_back(mean + (imageResponse ? "geometric" : "image") + " angle [deg]");
-  int i = 1;
-  for (const auto& r : runs) {
-    std::vector<std::string> row{std::to_string(i++)};
-    for (const auto& x : r["x"]) row.push_back(num(x));
-    row.push_back(num(r["y"], "%.2f"));
-    if (replicated) {
-      std::string fills;
-      for (const auto& v : r["values"]) fills += (fills.empty() ? "" : ", ") + num(v, "%.2f");
-      row.push_back(fills);
-    }
-    if (withImage) row.push_back(num(fillMean(r.value("image_se_deg", json::array())), "%.2f"));
-    if (imageResponse || withImage)
-      row.push_back(num(fillMean(r.value(imageResponse ? "geometric_deg" : "image_deg", json::array())), "%.2f"));
-    t.rows.push_back(row);
-  }
-  return t;
-}
 
 // Design-Expert's ANOVA, each tested source labelled significant or not at `alpha` (for the lack
 // of fit, significant is the bad news).
@@ -309,6 +262,36 @@ void twoFactorSurfacePlot(Section& sec, const json& s, const std::string& tl, co
        plots / "surface.png", report);
 }
 
+// The quadratic's band of settings consistent with the target, drawn as the sequential
+// strategy's is, so that the two answers compare as sets.
+void surfaceBandPlot(Section& sec, const json& s, double target, const fs::path& plots, json& report) {
+  const json band = s.value("band", json());
+  if (!band.is_object()) return;
+  const std::size_t k = band["plane"].size();
+  std::vector<std::vector<double>> runs;
+  for (const auto& r : s["design"]["runs"]) {
+    std::vector<double> row;
+    for (std::size_t i = 0; i < k; ++i) row.push_back(r["x"][i].get<double>());
+    row.push_back(r["y"].get<double>());
+    runs.push_back(row);
+  }
+  std::vector<double> chosen;
+  for (std::size_t i = 0; i < k; ++i) chosen.push_back(s["chosen"][i].get<double>());
+  addBandPlot(sec, band, runs, chosen, s["predicted_deg"], report["factors"], target, plots / "surface_band.png",
+              report,
+              "The band of settings consistent with the target by the quadratic's " +
+                  num(json(100 * band["confidence"].get<double>()), "%.0f") +
+                  " % confidence interval of the mean (green), its target contour, the runs and the chosen point");
+  std::string fixed;
+  for (auto it = band["fixed"].begin(); it != band["fixed"].end(); ++it)
+    fixed += (fixed.empty() ? "" : ", ") + it.key() + " = " + num(it.value(), "%.4g");
+  sec.text.push_back(
+      "The band (report.json: surface/band) holds the settings whose predicted mean is within t·√(SE² + "
+      "SE of the target²) of the target: the same rule as the sequential strategy's, with Student's "
+      "t on the fit's residual degrees of freedom" +
+      (fixed.empty() ? std::string(".") : "; the plane's other factors at the chosen " + fixed + "."));
+}
+
 // The solve rule in words: "the target-curve point nearest the design's centre" or nearest given values.
 std::string ruleWords(const json& rule, const json& factors) {
   const json& closest = rule.value("closest_to", json::object());
@@ -347,6 +330,7 @@ Section surfaceSection(const json& s, double target, const fs::path& plots, json
     oneFactorSurfacePlot(sec, s, tl, plots, report);
   else
     twoFactorSurfacePlot(sec, s, tl, plots, report);
+  surfaceBandPlot(sec, s, target, plots, report);
   return sec;
 }
 
@@ -361,7 +345,9 @@ Section verificationSection(const json& v, const fs::path& plots, json& report) 
     std::string factorNames;  // the point holds every factor, in the config's order
     for (const auto& f : report["factors"])
       factorNames += (factorNames.empty() ? "" : ", ") + f["name"].get<std::string>();
-    Table t{"Verification rounds (each moves the point by the level offset the previous one measured)",
+    Table t{isSequentialReport(report)
+                ? "Verification rounds (each adds its repeats to the surrogate, which chooses the next point)"
+                : "Verification rounds (each moves the point by the level offset the previous one measured)",
             {"round", "point (" + factorNames + ")", "predicted [deg]", "mean [deg]", "SD [deg]", "n",
              "relative error of the mean %", "point's place"},
             {}};
@@ -455,12 +441,17 @@ void writeReport(const fs::path& workdir, json& report) {
   sections.push_back(summarySection(report));
   sections.push_back(factorSection(report));
   sections.push_back(materialSection(report, workdir));
-  sections.push_back(uncertaintySection(report));
-  sections.push_back(screeningSection(report["screening"], plots, report));
-  sections.push_back(ascentSection(report["ascent"], target, plots, report));
-  sections.push_back(surfaceSection(report["surface"], target, plots, report));
-  sections.push_back(verificationSection(report["verification"], plots, report));
-  sections.push_back(diagnosticsSection(report, plots));
+  if (isSequentialReport(report)) {
+    sections.push_back(sequentialSection(report, plots));
+    sections.push_back(verificationSection(report["verification"], plots, report));
+  } else {
+    sections.push_back(uncertaintySection(report));
+    sections.push_back(screeningSection(report["screening"], plots, report));
+    sections.push_back(ascentSection(report["ascent"], target, plots, report));
+    sections.push_back(surfaceSection(report["surface"], target, plots, report));
+    sections.push_back(verificationSection(report["verification"], plots, report));
+    sections.push_back(diagnosticsSection(report, plots));
+  }
   for (auto& s : heapGallerySections(report, workdir, plots)) sections.push_back(std::move(s));
   sections.push_back(provenanceSection(report));
   char intro[512];

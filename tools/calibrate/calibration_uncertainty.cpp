@@ -4,8 +4,10 @@
 #include <cmath>
 #include <vector>
 
+#include "calibration_band.h"
 #include "doe_json.h"
 #include "repose/doe/prediction.h"
+#include "repose/doe/stats_distributions.h"
 
 namespace repose::cli {
 
@@ -80,6 +82,21 @@ json surfaceUncertaintyJson(const SurfaceAnalysis& s, std::size_t repeats, std::
 
 json residualsJson(const doe::Analysis& a) {
   return {{"fitted", a.fitted}, {"residuals", a.residuals}};
+}
+
+json surfaceBandJson(const SurfaceAnalysis& s, double target, double targetSe) {
+  const auto& a = s.analysis;
+  const auto atChosen = doe::predictWithIntervals(a, s.chosen, kConfidence, 1);
+  if (atChosen.df == 0 || !std::isfinite(atChosen.seMean)) return json();
+  std::vector<std::size_t> plane{0};
+  if (a.factors.size() > 1) plane.push_back(1);
+  const BandPredictor predict = [&](const std::vector<double>& point) {
+    const auto p = doe::predictWithIntervals(a, point, kConfidence, 1);
+    return BandPrediction{p.mean, p.seMean};
+  };
+  const BandRule rule{target, targetSe,
+                      doe::studentTQuantile(1 - (1 - kConfidence) / 2, static_cast<double>(atChosen.df)), kConfidence};
+  return bandJson(a.factors, plane, s.chosen, predict, rule);
 }
 
 }  // namespace repose::cli

@@ -18,6 +18,13 @@ namespace repose::cli {
 /// are null where the fit leaves no residual degrees of freedom.
 nlohmann::json surfaceUncertaintyJson(const SurfaceAnalysis& s, std::size_t repeats, std::size_t count = 5);
 
+/// report.json's surface/band: the quadratic's settings consistent with the target, on the plane
+/// of the surface's first two factors (the others at the chosen point), where
+/// |ŷ − target| <= t(0.975, df) √(SE(ŷ)² + targetSe²): the same band as the sequential strategy's
+/// (calibration_band.h), so that the two answers compare as sets. Null where the fit leaves no
+/// residual degrees of freedom.
+nlohmann::json surfaceBandJson(const SurfaceAnalysis& s, double target, double targetSe);
+
 /// A fit's residual diagnostics: {"fitted", "residuals"} per run, in run order (the observed
 /// value is their sum).
 nlohmann::json residualsJson(const doe::Analysis& a);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "report_format.h"
+#include "report_strategy.h"
 
 namespace repose::cli {
 
@@ -37,7 +38,7 @@ std::string value(const json& config, const std::string& pointer, const char* fo
 // (a factor held at its centre).
 json factorRoles(const json& report) {
   json roles = json::object();
-  const json& significant = report["screening"].value("significant", json::array());
+  const json significant = calibratedFactorNames(report);
   for (const auto& f : report["factors"]) {
     const bool calibrated = std::find(significant.begin(), significant.end(), f["name"]) != significant.end();
     roles[f["key"].get<std::string>()] = calibrated ? "calibrated" : "held at its centre";

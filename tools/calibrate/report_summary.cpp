@@ -8,6 +8,7 @@
 
 #include "parameter_names.h"
 #include "report_format.h"
+#include "report_strategy.h"
 
 namespace repose::cli {
 
@@ -23,7 +24,7 @@ bool contains(const json& names, const std::string& name) {
 
 // The screening ANOVA's p for a factor's main effect (null when not screened).
 json screeningP(const json& report, const std::string& name) {
-  const json& s = report["screening"];
+  const json s = report.value("screening", json::object());
   if (!s.contains("analysis")) return json();
   for (const auto& row : s["analysis"]["anova"])
     if (row["source"] == name) return row["p"];
@@ -33,6 +34,13 @@ json screeningP(const json& report, const std::string& name) {
 // Why a factor has its value: calibrated (significant, then solved or given), or held.
 std::string howSet(const json& report, const json& factor, double value) {
   const std::string name = factor["name"];
+  if (isSequentialReport(report)) {
+    if (contains(calibratedFactorNames(report), name))
+      return "calibrated: searched by the sequential strategy, the point whose expected error to the target is "
+             "least";
+    return "held at the centre of its range " + num(factor["low"]) + "–" + num(factor["high"]) +
+           ": not among /sequential/factors";
+  }
   const json& s = report["screening"];
   const bool screened = !s.value("skipped", false);
   const std::string alpha = screened ? num(s["alpha"]) : "";
@@ -61,7 +69,7 @@ ReportTable calibratedTable(const json& report) {
   for (const bool calibrated : {true, false})
     for (const auto& f : report["factors"]) {
       const std::string key = f["key"];
-      const bool significant = contains(report["screening"].value("significant", json::array()), f["name"]);
+      const bool significant = contains(calibratedFactorNames(report), f["name"]);
       if (significant != calibrated || !report["calibrated"].contains(key)) continue;
       const double value = report["calibrated"][key];
       const auto p = parameterName(key);
@@ -135,6 +143,15 @@ void addVerdict(ReportSection& s, const json& report) {
 }
 
 void addPrediction(ReportSection& s, const json& report) {
+  if (isSequentialReport(report)) {
+    const json& c = report["sequential"]["chosen"];
+    s.lead.push_back("The surrogate predicts " + num(c["predicted_deg"], "%.2f") + " ± " + num(c["sd_deg"], "%.2f") +
+                     "° (SD of the mean) at the chosen point, within the tolerance with probability " +
+                     num(c["probability"], "%.3f") +
+                     "; every setting in the band of the Sequential search section "
+                     "is as consistent with the target.");
+    return;
+  }
   const json& u = report["surface"].value("uncertainty", json());
   if (!u.is_object()) return;
   const json& c = u["chosen"];
@@ -189,7 +206,7 @@ ReportSection factorSection(const json& report) {
                       num(json(0.5 * (f["low"].get<double>() + f["high"].get<double>()))), num(f["high"])});
   }
   s.tables.push_back(t);
-  const json& surface = report["surface"];
+  const json surface = report.value("surface", json::object());
   if (surface.contains("analysis")) {
     ReportTable box{"Response-surface box (coded levels of its design)",
                     {"factor", "physical meaning", "low (−1)", "centre (0)", "high (+1)"},
