@@ -54,12 +54,12 @@ ReportTable runsTable(const json& s, const json& factors) {
   return t;
 }
 
-ReportTable convergenceTable(const json& s, const json& factors) {
-  ReportTable t{
-      "Convergence: one line per fit of the surrogate",
-      {"fit", "runs", "chosen (" + names(s["factors"]) + ")", "predicted [deg]", "SD of the mean [deg]",
-       "P(within ±" + num(s["tolerance_deg"], "%.3g") + "°)", "band's share of the box", "noise SD of a run [deg]"},
-      {}};
+ReportTable convergenceTable(const json& s) {
+  ReportTable t{"Convergence: one line per fit of the surrogate",
+                {"fit", "runs", "chosen (" + names(s["factors"]) + ")", "predicted [deg]", "SD of the mean [deg]",
+                 "expected error [deg]", "P(within ±" + num(s["tolerance_deg"], "%.3g") + "°)",
+                 "band's share of the box", "noise SD of a run [deg]"},
+                {}};
   int i = 1;
   for (const auto& it : s["iterations"]) {
     std::string label = std::to_string(i++);
@@ -67,10 +67,10 @@ ReportTable convergenceTable(const json& s, const json& factors) {
       label += " (after verification round " + it["after_verification_round"].dump() + ")";
     const double noise = it["noise"]["variance"];
     t.rows.push_back({label, it["runs"].dump(), values(it["chosen"]), num(it["predicted_deg"], "%.2f"),
-                      num(it["sd_deg"], "%.2f"), num(it["probability"], "%.3f"), num(it["band_fraction"], "%.3f"),
+                      num(it["sd_deg"], "%.2f"), num(it.value("expected_error_deg", json()), "%.2f"),
+                      num(it["probability"], "%.3f"), num(it["band_fraction"], "%.3f"),
                       num(json(std::sqrt(noise)), "%.2f")});
   }
-  (void)factors;
   return t;
 }
 
@@ -107,15 +107,18 @@ void bandPlot(ReportSection& sec, const json& s, const json& report, double targ
 void convergencePlot(ReportSection& sec, const json& s, const fs::path& plots, json& report) {
   std::vector<std::vector<double>> rows;
   for (const auto& it : s["iterations"])
-    rows.push_back({it["runs"].get<double>(), it["probability"].get<double>(), it["band_fraction"].get<double>()});
+    rows.push_back({it["runs"].get<double>(), it["probability"].get<double>(), it["band_fraction"].get<double>(),
+                    it.value("expected_error_deg", 0.0)});
   addPlot(sec,
-          "Convergence: the chosen point's probability of being within the tolerance, and the band's share of "
-          "the box, against the runs",
+          "Convergence against the runs: the chosen point's probability of being within the tolerance and its "
+          "expected error √((m − target)² + SD²), and the band's share of the box",
           gnuplotDataBlock("c", rows) +
               "set xlabel 'runs'\nset ylabel 'probability / share'\nset yrange [0:1]\nset grid\n"
+              "set y2label 'expected error [deg]'\nset y2range [0:*]\nset y2tics\n"
               "set key outside bottom center horizontal\n"
               "plot $c using 1:2 with linespoints pt 7 lw 2 title 'P(within tolerance) at the chosen point', "
-              "$c using 1:3 with linespoints pt 5 lw 2 title 'band share of the box', " +
+              "$c using 1:3 with linespoints pt 5 lw 2 title 'band share of the box', "
+              "$c using 1:4 axes x1y2 with linespoints pt 9 lw 2 title 'expected error [deg]', " +
               num(s["probability"]) + " with lines dt 2 lc rgb '#c0392b' title 'stop at'\n",
           plots / "sequential_convergence.png", report);
 }
@@ -146,7 +149,7 @@ ReportSection sequentialSection(json& report, const fs::path& plots) {
   sec.lead.push_back("The surrogate predicts " + num(chosen["predicted_deg"], "%.2f") + " ± " +
                      num(chosen["sd_deg"], "%.2f") + "° (SD of the mean) at the chosen point " + names(s["factors"]) +
                      " = " + values(chosen["point"]) + ".");
-  sec.tables.push_back(convergenceTable(s, factors));
+  sec.tables.push_back(convergenceTable(s));
   sec.tables.push_back(runsTable(s, factors));
   std::string fixed;
   for (auto it = s["band"]["fixed"].begin(); it != s["band"]["fixed"].end(); ++it)

@@ -160,6 +160,7 @@ class SequentialStrategy {
             {"predicted_deg", choice.prediction.mean},
             {"sd_deg", choice.prediction.sdMean},
             {"probability", choice.probability},
+            {"expected_error_deg", std::sqrt(choice.expectedSquaredError)},
             {"band_fraction", static_cast<double>(inBand) / static_cast<double>(candidates_.size())},
             {"predicted_range_deg", {lowest, highest}}};
   }
