@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calibrate_config.h"
+#include "repose/doe/gaussian_process.h"
 #include "run_store.h"
 #include "scratch_dir.h"
 #include "workflow.h"
@@ -126,6 +127,18 @@ TEST_CASE("sequential calibration: batches until the chosen point is on the targ
     }
   REQUIRE(trueLine > 20);
   CHECK(static_cast<double>(trueLineInBand) / static_cast<double>(trueLine) > 0.8);
+  // report.json holds the final surrogate whole: rebuilt from it, it predicts the chosen point
+  // as the report says.
+  const json& g = s["surrogate"];
+  repose::doe::GpHyperparameters h;
+  h.signalVariance = g["signal_variance"];
+  h.lengthScales = g["length_scales_coded"].get<std::vector<double>>();
+  h.noiseVariance = g["noise_variance"];
+  const repose::doe::GaussianProcess rebuilt(g["runs_coded"].get<repose::doe::Matrix>(),
+                                             g["values_deg"].get<std::vector<double>>(), h);
+  const auto p = rebuilt.predict({(chosen[0].get<double>() - 0.4) / 0.1, (chosen[1].get<double>() - 0.1) / 0.1});
+  CHECK(p.mean == doctest::Approx(s["chosen"]["predicted_deg"].get<double>()).epsilon(1e-9));
+  CHECK(p.sdMean == doctest::Approx(s["chosen"]["sd_deg"].get<double>()).epsilon(1e-6));
   // The convergence: one line per surrogate fit, its runs rising.
   const json& iterations = s["iterations"];
   REQUIRE(iterations.size() == s["stages"].size());

@@ -224,6 +224,16 @@ class SequentialStrategy {
                                        {"probability", choice.probability}};
     report_["sequential"]["runs_before_verification"] = runsSoFar_;
     report_["sequential"]["band"] = bandJson(gp, choice.point);
+    // The final surrogate, whole: its runs (coded) and hyperparameters give back every prediction
+    // (docs/SEQUENTIAL.md), e.g. to ask whether another calibration's point lies in this band.
+    const auto& h = gp.hyperparameters();
+    report_["sequential"]["surrogate"] = {{"kernel", "matern52"},
+                                          {"runs_coded", gp.runs()},
+                                          {"values_deg", gp.values()},
+                                          {"signal_variance", h.signalVariance},
+                                          {"length_scales_coded", h.lengthScales},
+                                          {"noise_variance", h.noiseVariance},
+                                          {"constant_mean_deg", gp.constantMean()}};
   }
 
   json boxJson() const {
