@@ -9,6 +9,7 @@
 #   heap/       the heap test: config, particle factory, run, angle       io
 #   material/   repose material: physical tests, their statistics         io
 #   photos/     heap photos as inputs and as a calibration's target       io
+#   discharge/  lab discharge logs (scale CSVs) and their steady rates    io
 #   calibrate/  the workflow, calibration config and settings, checks,   heap photos io system
 #               stages, run store, executors, report, gallery, gnuplot
 #   cli/        the commands (cmd_*.cpp), CLI11, usage errors, printing   all of them
@@ -22,9 +23,10 @@ set(repose_tools_uses_system "")
 set(repose_tools_uses_heap io)
 set(repose_tools_uses_material io)
 set(repose_tools_uses_photos io)
+set(repose_tools_uses_discharge io)
 set(repose_tools_uses_calibrate heap photos io system)
-set(repose_tools_uses_cli calibrate heap material photos io system)
-set(repose_tools_folders io system heap material photos calibrate cli)
+set(repose_tools_uses_cli calibrate heap material photos discharge io system)
+set(repose_tools_folders io system heap material photos discharge calibrate cli)
 
 foreach(folder IN LISTS repose_tools_folders)
   file(GLOB headers CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${folder}
@@ -73,6 +75,7 @@ repose_tools_add_folder(system)
 repose_tools_add_folder(heap repose::dem repose::image GSL::gsl)
 repose_tools_add_folder(material repose::doe repose::image GSL::gsl)
 repose_tools_add_folder(photos repose::doe repose::image)
+repose_tools_add_folder(discharge repose::doe)
 repose_tools_add_folder(calibrate repose::doe repose::image)
 repose_tools_add_folder(cli CLI11::CLI11 GSL::gsl)
 target_compile_definitions(repose_tools_heap PRIVATE REPOSE_VERSION="${PROJECT_VERSION}")

@@ -10,6 +10,7 @@ namespace repose::cli {
 void addAnalyzeCommand(CLI::App& app);
 void addCalibrateCommand(CLI::App& app);
 void addDesignCommand(CLI::App& app);
+void addDischargeCommand(CLI::App& app);
 void addMaterialCommand(CLI::App& app);
 void addMeasureCommand(CLI::App& app);
 void addOptimizeCommand(CLI::App& app);

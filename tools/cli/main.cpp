@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
   repose::cli::addAnalyzeCommand(app);
   repose::cli::addCalibrateCommand(app);
   repose::cli::addDesignCommand(app);
+  repose::cli::addDischargeCommand(app);
   repose::cli::addMaterialCommand(app);
   repose::cli::addMeasureCommand(app);
   repose::cli::addOptimizeCommand(app);
