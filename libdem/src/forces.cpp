@@ -132,12 +132,32 @@ double World::Impl::wallContacts(std::size_t s, std::int64_t& touching, Eigen::V
     const Wall& wall = walls[k];
     // Normal from the sphere to the wall and the overlap; most spheres touch no wall, so the
     // test avoids the square root and the history is written only when a contact ends.
-    Eigen::Vector3d n;
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();  // set wherever overlap > 0; zeroed for the compiler
     double overlap = -1;
     if (wall.kind == WallKind::plane) {
       const double gap = (xs - wall.point).dot(wall.normal);
       overlap = rs - gap;
       n = -wall.normal;
+    } else if (wall.kind == WallKind::orificePlate) {
+      // A thin plate touched from either side: over the plate the nearest point is the foot of
+      // the normal, over the hole it is on the hole's rim (continuous at the rim).
+      const Eigen::Vector3d d = xs - wall.point;
+      const double h = d.dot(wall.normal);
+      if (std::abs(h) < rs) {
+        const Eigen::Vector3d inPlane = d - h * wall.normal;
+        const double rho2 = inPlane.squaredNorm();
+        if (rho2 >= wall.radius * wall.radius) {
+          overlap = rs - std::abs(h);
+          n = h >= 0 ? Eigen::Vector3d(-wall.normal) : wall.normal;
+        } else if (const double rho = std::sqrt(rho2); rho > 0) {
+          const Eigen::Vector3d toRim = wall.point + inPlane * (wall.radius / rho) - xs;
+          const double distance = toRim.norm();
+          if (distance < rs && distance > 0) {
+            overlap = rs - distance;
+            n = toRim / distance;
+          }
+        }
+      }
     } else {
       // Only the inner face between the rims, touched from inside (centre within the radius).
       const double z = xs.z() - wall.point.z();

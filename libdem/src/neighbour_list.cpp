@@ -328,6 +328,14 @@ bool World::Impl::nearAWall(std::size_t s) const {
     near = wallTouching[s * wallStride + k] != 0;
     if (wall.kind == WallKind::plane) {
       near = near || (x - wall.point).dot(wall.normal) < r + margin;  // behind the plane too
+    } else if (wall.kind == WallKind::orificePlate) {
+      // Within reach of the plate's either face; over the hole, of its rim.
+      const Eigen::Vector3d d = x - wall.point;
+      const double h = d.dot(wall.normal), reach = r + margin;
+      if (std::abs(h) < reach) {
+        const double rho = (d - h * wall.normal).norm();
+        near = near || rho >= wall.radius || (wall.radius - rho) * (wall.radius - rho) + h * h < reach * reach;
+      }
     } else {
       // The inner face between the rims, as wallContacts tests it, widened by the margin.
       const double z = x.z() - wall.point.z();

@@ -55,7 +55,7 @@ void writeSpheresVtp(const World& world, std::ostream& out) {
 }
 
 // Walls as polygons: a plane as a square of side 2·extent around its point, a cylinder as a
-// tube of 48 quads.
+// tube of 48 quads, an orifice plate as a ring of 48 quads around its hole.
 void writeWallsVtp(const World& world, double extent, std::ostream& out) {
   std::vector<Eigen::Vector3d> points;
   std::vector<std::vector<std::size_t>> polys;
@@ -67,6 +67,22 @@ void writeWallsVtp(const World& world, double extent, std::ostream& out) {
       for (int c = 0; c < 4; ++c)
         points.push_back(p.point + extent * ((c == 0 || c == 3 ? -1.0 : 1.0) * a + (c < 2 ? -1.0 : 1.0) * b));
       polys.push_back({first, first + 1, first + 2, first + 3});
+    } else if (world.wallKind(k) == World::WallKind::orificePlate) {
+      // A ring of 48 quads from the hole's rim out to `extent`.
+      const OrificePlateDef o = world.wallOrificePlate(k);
+      const Eigen::Vector3d a = o.normal.unitOrthogonal(), b = o.normal.cross(a);
+      const int segments = 48;
+      const std::size_t first = points.size();
+      for (int i = 0; i < segments; ++i) {
+        const double phi = 2 * M_PI * i / segments;
+        const Eigen::Vector3d u = std::cos(phi) * a + std::sin(phi) * b;
+        points.push_back(o.centre + o.holeRadius * u);
+        points.push_back(o.centre + std::max(extent, 2 * o.holeRadius) * u);
+      }
+      for (int i = 0; i < segments; ++i) {
+        const std::size_t p = first + 2 * i, q = first + 2 * ((i + 1) % segments);
+        polys.push_back({p, q, q + 1, p + 1});
+      }
     } else {
       const CylinderDef c = world.wallCylinder(k);
       const int segments = 48;

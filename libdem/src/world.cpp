@@ -260,6 +260,27 @@ WallId World::addCylinder(const CylinderDef& c) {
   return static_cast<WallId>(w.walls.size() - 1);
 }
 
+WallId World::addOrificePlate(const OrificePlateDef& plate) {
+  Impl& w = *impl_;
+  if (plate.material >= w.materials.size())
+    throw std::invalid_argument("addOrificePlate: unknown material id " + std::to_string(plate.material));
+  if (!(plate.holeRadius > 0))
+    throw std::invalid_argument("addOrificePlate: hole radius must be > 0 m, got " + std::to_string(plate.holeRadius));
+  if (!(plate.normal.norm() > 0)) throw std::invalid_argument("addOrificePlate: normal must be non-zero");
+  requireFinite(plate.centre, "addOrificePlate: centre");
+  requireFinite(plate.velocity, "addOrificePlate: velocity");
+  Wall wall;
+  wall.kind = WallKind::orificePlate;
+  wall.point = plate.centre;
+  wall.normal = plate.normal.normalized();
+  wall.radius = plate.holeRadius;
+  wall.material = plate.material;
+  wall.velocity = plate.velocity;
+  w.walls.push_back(wall);
+  w.resizeWallHistory();
+  return static_cast<WallId>(w.walls.size() - 1);
+}
+
 void World::setWallVelocity(WallId wall, const Eigen::Vector3d& velocity) {
   if (wall >= wallCount()) throw std::invalid_argument("setWallVelocity: unknown wall " + std::to_string(wall));
   requireFinite(velocity, "setWallVelocity: velocity");
@@ -433,6 +454,12 @@ CylinderDef World::wallCylinder(WallId wall) const {
   if (w.kind != WallKind::cylinder)
     throw std::invalid_argument("wallCylinder: wall " + std::to_string(wall) + " is not a cylinder");
   return {w.point, w.radius, w.height, w.material, w.velocity};
+}
+OrificePlateDef World::wallOrificePlate(WallId wall) const {
+  const Wall& w = impl_->walls.at(wall);
+  if (w.kind != WallKind::orificePlate)
+    throw std::invalid_argument("wallOrificePlate: wall " + std::to_string(wall) + " is not an orifice plate");
+  return {w.point, w.normal, w.radius, w.material, w.velocity};
 }
 
 double World::kineticEnergy() const {

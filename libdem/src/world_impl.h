@@ -38,12 +38,14 @@ struct BodyConstants {
   bool isotropic = false;                                ///< all principal moments equal (a single sphere)
 };
 
-/// A wall slot: planes (also box faces) and z-axis cylinders, with a prescribed velocity.
+/// A wall slot: planes (also box faces), z-axis cylinders and orifice plates, with a prescribed
+/// velocity. The fields are those of the first two (the restart file stores the slots as they
+/// are): an orifice plate is its hole's centre, the plate's normal and the hole's radius.
 struct Wall {
   World::WallKind kind = World::WallKind::plane;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< plane point / cylinder base centre
-  Eigen::Vector3d normal{0, 0, 1};                  ///< plane normal (towards the particles)
-  double radius = 0, height = 0;                    ///< cylinder
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< plane point / cylinder base centre / hole centre
+  Eigen::Vector3d normal{0, 0, 1};                  ///< plane normal (towards the particles) / plate normal
+  double radius = 0, height = 0;                    ///< cylinder; radius: an orifice plate's hole
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   MaterialId material = 0;
 };

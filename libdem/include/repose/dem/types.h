@@ -96,6 +96,17 @@ struct CylinderDef {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< Prescribed translation velocity [m/s]; changeable.
 };
 
+/// A thin flat plate with a circular hole (an orifice) in it, unbounded outside the hole: the
+/// floor of a discharge container. Particles touch it from either side, and the hole's rim
+/// where they pass through.
+struct OrificePlateDef {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();    ///< Centre of the hole, on the plate [m].
+  Eigen::Vector3d normal{0, 0, 1};                     ///< Plate normal (normalised on add).
+  double holeRadius = 0.05;                            ///< [m], > 0.
+  MaterialId material = 0;                             ///< Wall material.
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< Prescribed translation velocity [m/s].
+};
+
 /// Why a run stopped.
 enum class StopReason { criterion, timeLimit };
 

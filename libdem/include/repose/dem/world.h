@@ -79,6 +79,9 @@ class World {
   /// A box is six walls (faces -x, +x, -y, +y, -z, +z); returns the id of the first.
   WallId addBox(const BoxDef& box);
   WallId addCylinder(const CylinderDef& cylinder);
+  /// Throws std::invalid_argument for an unknown material, a hole radius that is not > 0 or a
+  /// zero normal.
+  WallId addOrificePlate(const OrificePlateDef& plate);
   /// Changes a wall's prescribed velocity [m/s] (e.g. to lift the cylinder); for a box face
   /// it moves that face only.
   void setWallVelocity(WallId wall, const Eigen::Vector3d& velocity);
@@ -129,10 +132,11 @@ class World {
   Eigen::Vector3d sphereVelocity(std::size_t sphere) const;  ///< Velocity of the centre [m/s].
 
   /// Current wall geometry (position updated by its velocity).
-  enum class WallKind { plane, cylinder };
+  enum class WallKind { plane, cylinder, orificePlate };
   WallKind wallKind(WallId wall) const;
-  PlaneDef wallPlane(WallId wall) const;        ///< Throws unless the wall is a plane (box faces are planes).
-  CylinderDef wallCylinder(WallId wall) const;  ///< Throws unless the wall is a cylinder.
+  PlaneDef wallPlane(WallId wall) const;                ///< Throws unless the wall is a plane (box faces are planes).
+  CylinderDef wallCylinder(WallId wall) const;          ///< Throws unless the wall is a cylinder.
+  OrificePlateDef wallOrificePlate(WallId wall) const;  ///< Throws unless the wall is an orifice plate.
 
   double kineticEnergy() const;             ///< Translational + rotational [J].
   Eigen::Vector3d linearMomentum() const;   ///< [kg m/s]
