@@ -57,6 +57,16 @@ TEST_CASE("simulate: a tiny heap runs every stage and writes its result, state a
   CHECK(res["stages"][0]["name"] == "fill");
   CHECK(res["stages"][2]["name"] == "lift");
   CHECK(res["stages"][2]["ended_by"] == "criterion");
+  // Each stage's own profile: its steps, and where their time went (a count fill places its
+  // seeds without a step; the settle stage then settles them).
+  for (const auto& stage : res["stages"]) {
+    CAPTURE(stage["name"]);
+    CHECK(stage["profile"]["steps"] == stage["steps"]);
+    if (stage["steps"] == 0) continue;
+    CHECK(stage["profile"]["contacts_s"].get<double>() > 0);
+    CHECK(stage["profile"]["pair_contacts"].get<double>() > 0);
+  }
+  CHECK(res["measure_wall_s"].get<double>() > 0);
   const double mean = res["geometric"]["mean_deg"];
   CHECK(mean > 1);
   CHECK(mean < 60);
@@ -160,6 +170,7 @@ json physicsOf(json result) {
   out["fill"].erase("wall_s");
   for (auto& s : result["stages"]) {
     s.erase("wall_s");
+    s.erase("profile");  // timings, and a resumed stage's first list build
     out["stages"].push_back(s);
   }
   return out;

@@ -439,9 +439,25 @@ void HeapTest::writeResult(bool complete) {
   writeFileAtomically(ctl_.outDir / "result.json", result_.dump(2) + "\n");
 }
 
+// Where a stage's steps spent their time (docs/PERFORMANCE.md): the solver's phases and counts.
+json profileJson(const dem::Profile& p) {
+  return {{"integrate_s", p.integrate},
+          {"neighbours_s", p.neighbours},
+          {"contacts_s", p.contacts},
+          {"gather_s", p.gather},
+          {"steps", p.steps},
+          {"list_rebuilds", p.listRebuilds},
+          {"pairs_listed", p.pairsListed},
+          {"pair_contacts", p.pairContacts},
+          {"wall_contacts", p.wallContacts}};
+}
+
 void HeapTest::finishStage(const StageRun& s) {
-  result_["stages"].push_back(toJson(s));
   auto& w = scene_->world;
+  result_["stages"].push_back(toJson(s));
+  // The profile counts from the world's making or its last reset: a resumed stage's is its own.
+  result_["stages"].back()["profile"] = profileJson(w.profile());
+  w.resetProfile();
   if (interrupted()) {
     dem::writeSpheresCsv(w, (ctl_.outDir / "partial_state.csv").string());
     w.saveRestart((ctl_.outDir / "interrupted.restart").string());
@@ -524,7 +540,9 @@ json HeapTest::runStages() {
   }
 
   auto& w = scene_->world;
+  const auto measureStart = std::chrono::steady_clock::now();
   measureFinalHeap();
+  result_["measure_wall_s"] = seconds(measureStart);  // the geometric fit and the rendered views
   result_["spheres"] = w.sphereCount();
   result_["seeds"] = w.bodyCount();
   result_["simulated_s"] = w.time();
