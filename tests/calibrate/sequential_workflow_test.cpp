@@ -171,6 +171,26 @@ TEST_CASE("sequential calibration: batches until the chosen point is on the targ
   CHECK(again.report["sequential"]["stages"].size() == s["stages"].size());
 }
 
+TEST_CASE("sequential calibration: with explore 0 every run after the initial design is at the chosen point") {
+  const ScratchDir dir("repose-sequential-exploit-");
+  auto j = sequentialConfig();
+  j["sequential"]["explore"] = 0.0;
+  const auto config = load(dir.path(), j);
+  std::vector<std::string> stages;
+  const json report = calibrateByHand(config, dir.path() / "work", stages);
+  const json& s = report["sequential"];
+  REQUIRE(s["stages"].size() >= 2);
+  for (std::size_t i = 1; i < s["stages"].size(); ++i) {
+    const json& runs = s["stages"][i]["design"]["runs"];
+    // The batch's two runs share their settings: the point the fit before it chose.
+    CHECK(runs[0]["x"] == runs[1]["x"]);
+    CHECK(runs[0]["x"] == s["iterations"][i - 1]["chosen"]);
+  }
+  const auto& chosen = s["chosen"]["point"];
+  CHECK(std::abs(truth(chosen[0], chosen[1]) - 22.0) < 0.44);
+  MESSAGE("explore 0: " << s["runs_before_verification"] << " runs before verification");
+}
+
 TEST_CASE("sequential calibration: a target the box cannot reach stops after the initial runs, which are kept") {
   const ScratchDir dir("repose-sequential-reach-");
   auto j = sequentialConfig();
@@ -204,6 +224,9 @@ TEST_CASE("sequential calibration: its settings are checked at load, naming the 
   j = sequentialConfig();
   j["verification"]["first_seed"] = 20;
   expectError(j, "/verification/first_seed: the verification seeds overlap the sequential runs' seeds 1…30");
+  j = sequentialConfig();
+  j["sequential"]["explore"] = 1.5;
+  expectError(j, "/sequential/explore");
   j = sequentialConfig();
   j["sequential"]["factors"] = {"A", "Z"};
   expectError(j, "/sequential/factors/1: \"Z\" names no factor");

@@ -238,6 +238,7 @@ class Checker {
                                     " replicate fills of the centre)");
     s.batch = read_.at("/sequential/batch").is_null() ? 0 : count("/sequential/batch", 1, kMaxJobs);
     s.probability = read_.within("/sequential/probability", 0, 1, true, true);
+    s.explore = read_.within("/sequential/explore", 0, 1, false, false);
     s.candidates = count("/sequential/candidates", 16, 100'000);
     s.seed = static_cast<std::uint64_t>(read_.integer("/sequential/seed", 0, kMaxSeed));
     // Every sequential run has its own fill seed, base_seed + its number, so that the heaps'

@@ -28,7 +28,7 @@ const json& calibrateDefaults() {
     "seed_key": "/fill/random_seed",
     "base_seed": 1,
     "strategy": "paper",
-    "sequential": {"factors": null, "initial_runs": null, "replicates": 4, "noise": "replicates", "batch": null,
+    "sequential": {"factors": null, "initial_runs": null, "replicates": 4, "noise": "replicates", "batch": null, "explore": 0.5,
                    "budget": 40, "probability": 0.95, "candidates": 1024, "seed": 1},
     "screening": {"skip": false, "runs": 12, "center_points": 1, "replicates": 1, "alpha": 0.05, "significant": null},
     "ascent": {"skip": false, "steps": 5, "replicates": 1},

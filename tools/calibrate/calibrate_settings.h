@@ -65,6 +65,7 @@ struct SequentialSettings {
   std::size_t initialRuns = 0;       ///< the initial Latin hypercube's points
   unsigned replicates = 4;           ///< fills of the box's centre in the initial design, for the noise
   std::size_t batch = 1;             ///< runs per step (the executor's jobs unless given)
+  double explore = 0.5;              ///< the share of the runs after the initial design spent on the level set
   std::size_t budget = 40;           ///< the most runs before verification, the initial design's included
   double probability = 0.95;         ///< stop once the chosen point is within the tolerance with this probability
   std::size_t candidates = 1024;     ///< the space-filling settings the choices are made among

@@ -19,6 +19,10 @@ using nlohmann::json;
 
 namespace {
 
+// An earlier chosen point is kept while its expected squared error is within this factor of the
+// best setting's (SequentialStrategy::choose).
+constexpr double kStayWithin = 1.25;
+
 std::string degrees(double v) {
   std::ostringstream s;
   s.precision(3);
@@ -53,7 +57,7 @@ class SequentialStrategy {
     doe::LevelSetChoice choice;
     for (int step = 1;; ++step) {
       const auto gp = fit();
-      choice = doe::settingNearestTarget(gp, candidates_, target_);
+      choice = choose(gp);
       json& iteration = report_["sequential"]["iterations"].emplace_back(iterationJson(gp, choice));
       const std::size_t runs = x_.size();
       if (choice.probability >= s_.probability) {
@@ -65,15 +69,22 @@ class SequentialStrategy {
         break;
       }
       const std::size_t size = std::min(batch_, s_.budget - runsSoFar_);
-      // One run of each batch goes to the chosen point, where the stop rule is judged: nothing
-      // narrows its uncertainty faster than a run there. The others go where they teach the most
-      // about the whole level set, given that run (a batch of 1 alternates the two).
-      doe::Matrix next;
-      if (size > 1 || step % 2 == 0) next.push_back(choice.point);
-      if (next.size() < size) {
-        const auto believer = next.empty() ? gp : gp.withRun(choice.point, choice.prediction.mean);
-        const std::size_t more = std::min(size - next.size(), candidates_.size());
-        for (const auto i : doe::levelSetBatch(believer, candidates_, target_, more)) next.push_back(candidates_[i]);
+      // Runs at the chosen point narrow the uncertainty the stop rule judges faster than any
+      // other; runs where they teach the most about the whole level set narrow the band. The
+      // share of the latter is /sequential/explore, counted over the batches so far so that a
+      // share of a batch of 1 or 2 is kept on average (docs/SEQUENTIAL.md).
+      const auto exploredBy = [&](int steps) {
+        return static_cast<std::size_t>(std::floor(s_.explore * static_cast<double>(steps * batch_) + 1e-9));
+      };
+      const std::size_t explore = std::min(size, exploredBy(step) - exploredBy(step - 1));
+      doe::Matrix next(size - explore, choice.point);
+      if (explore > 0) {
+        // Given the batch's runs at the chosen point, whose values are not known yet (the mean
+        // is believed there).
+        doe::GaussianProcess believer = gp;
+        for (const auto& row : next) believer = believer.withRun(row, choice.prediction.mean);
+        for (const auto i : doe::levelSetBatch(believer, candidates_, target_, std::min(explore, candidates_.size())))
+          next.push_back(candidates_[i]);
       }
       json nextJson = json::array();
       for (const auto& row : next) nextJson.push_back(actual(row));
@@ -107,6 +118,24 @@ class SequentialStrategy {
     }
     report_["sequential"]["stages"].push_back({{"stage", stage}, {"design", designJson(box_, design, c_.response)}});
     return true;
+  }
+
+  // The setting nearest the target; but an earlier chosen point stays chosen while its expected
+  // squared error is within a quarter of the best one's. Along a valley of equal angles many
+  // points are about as good, and a choice that wanders along it spreads the runs made at the
+  // chosen point over many places instead of pinning one down.
+  doe::LevelSetChoice choose(const doe::GaussianProcess& gp) {
+    doe::LevelSetChoice best = doe::settingNearestTarget(gp, candidates_, target_);
+    for (const auto& earlier : chosenSoFar_) {
+      const auto p = gp.predict(earlier);
+      const double error = (p.mean - target_.value) * (p.mean - target_.value) + p.sdMean * p.sdMean;
+      if (error <= kStayWithin * best.expectedSquaredError &&
+          (best.point != earlier || error < best.expectedSquaredError))
+        best = {earlier, p, error, doe::probabilityWithinTolerance(p, target_)};
+    }
+    if (std::find(chosenSoFar_.begin(), chosenSoFar_.end(), best.point) == chosenSoFar_.end())
+      chosenSoFar_.push_back(best.point);
+    return best;
   }
 
   doe::GaussianProcess fit() const {
@@ -206,7 +235,7 @@ class SequentialStrategy {
         y_.push_back(value);
       }
       gp = fit();
-      choice = doe::settingNearestTarget(*gp, candidates_, target_);
+      choice = choose(*gp);
       report_["sequential"]["iterations"].push_back(iterationJson(*gp, choice));
       report_["sequential"]["iterations"].back()["after_verification_round"] = round + 1;
       point = fullPoint(choice.point);
@@ -266,6 +295,7 @@ class SequentialStrategy {
   doe::Matrix x_;  // the finished runs, coded
   std::vector<double> y_;
   std::size_t runsSoFar_ = 0;  // run, finished or not: the next run's seed is base_seed + this
+  doe::Matrix chosenSoFar_;    // the points chosen by the fits so far, coded
 };
 
 }  // namespace
