@@ -111,7 +111,9 @@ TEST_CASE("calibration report: the summary names the calibrated values first, th
   CHECK(at(md, "## Factors") < at(md, "## Material and interactions"));
   CHECK(at(md, "## Material and interactions") < at(md, "## Screening (Plackett–Burman)"));
   CHECK(at(md, "A: seed–seed static friction | /seed_seed/static_friction") < at(md, "## Contents"));
-  CHECK(md.find("calibrated: significant in screening (p = ") != std::string::npos);
+  // A p below what four decimals show reads "p < 0.0001", not "p = < 0.0001".
+  CHECK(md.find("calibrated: significant in screening (p < 0.0001 < α 0.05)") != std::string::npos);
+  CHECK(md.find("p = <") == std::string::npos);
   // C did not matter: held at its centre, and the report says why, after the calibrated ones.
   const auto held = at(md,
                        "| C: seed–steel static friction | /seed_steel/static_friction | 0.4 | – | held at the "

@@ -18,6 +18,12 @@ using report_format::pValue;
 
 namespace {
 
+// "p = 0.0173", or "p < 0.0001" where pValue gives a bound.
+std::string pIs(const json& p) {
+  const std::string v = pValue(p);
+  return v.rfind("<", 0) == 0 ? "p " + v : "p = " + v;
+}
+
 bool contains(const json& names, const std::string& name) {
   return std::any_of(names.begin(), names.end(), [&](const json& n) { return n == name; });
 }
@@ -45,9 +51,9 @@ std::string howSet(const json& report, const json& factor, double value) {
   const bool screened = !s.value("skipped", false);
   const std::string alpha = screened ? num(s["alpha"]) : "";
   if (contains(s.value("significant", json::array()), name)) {
-    std::string why = screened ? "calibrated: significant in screening (p = " + pValue(screeningP(report, name)) +
-                                     " < α " + alpha + ")"
-                               : "calibrated: named significant in the config (screening skipped)";
+    std::string why =
+        screened ? "calibrated: significant in screening (" + pIs(screeningP(report, name)) + " < α " + alpha + ")"
+                 : "calibrated: named significant in the config (screening skipped)";
     why += report["surface"].value("skipped", false) ? "; value given as the verification point"
                                                      : "; solved on the response surface";
     const json rounds = report["verification"].value("rounds", json::array());
@@ -59,7 +65,7 @@ std::string howSet(const json& report, const json& factor, double value) {
   if (std::abs(value - centre) > 1e-12 * std::max(1.0, std::abs(centre)))
     return "not calibrated: set by the config's verification point (range " + range + ")";
   return "held at the centre of its range " + range + ": " +
-         (screened ? "not significant in screening (p = " + pValue(screeningP(report, name)) + " ≥ α " + alpha + ")"
+         (screened ? "not significant in screening (" + pIs(screeningP(report, name)) + " ≥ α " + alpha + ")"
                    : "not among the significant factors the config names");
 }
 
@@ -120,7 +126,7 @@ void addVerdict(ReportSection& s, const json& report) {
                    (rounds.size() > 1 ? " after " + std::to_string(rounds.size()) + " rounds" : std::string()) +
                    ". F = " + num(v["F"], "%.3g") + " (two-sided p = " + pValue(v["p_F_two_sided"]) +
                    "): the variances " + (v["variance_differs"].get<bool>() ? "differ" : "do not differ") +
-                   "; Welch t = " + num(v["t"], "%.3g") + " (p = " + pValue(v["p_t"]) + "): the means " +
+                   "; Welch t = " + num(v["t"], "%.3g") + " (" + pIs(v["p_t"]) + "): the means " +
                    (v["mean_differs"].get<bool>() ? "differ" : "do not differ") + " (α = " + num(v["alpha"]) + ").");
   if (error > tolerance)
     s.warnings.push_back("The verified mean misses the target by " + num(v["mean_relative_error_pct"], "%.2f") +
