@@ -93,7 +93,7 @@ TEST_CASE("dem orifice plate: it holds a ball from below as from above") {
   CHECK(b.world.spherePosition(0).z() == doctest::Approx(-kRadius).epsilon(0.01));
 }
 
-TEST_CASE("dem orifice plate: bad plates are refused; it survives a restart") {
+TEST_CASE("dem orifice plate: bad plates are refused, and a plate survives a restart") {
   OneBall b;
   CHECK_THROWS_WITH_AS(b.world.addOrificePlate({Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1), 0, b.steel}),
                        doctest::Contains("hole radius must be > 0"), std::invalid_argument);
