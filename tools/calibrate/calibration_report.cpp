@@ -282,9 +282,7 @@ void surfaceBandPlot(Section& sec, const json& s, double target, const fs::path&
               "The band of settings consistent with the target by the quadratic's " +
                   num(json(100 * band["confidence"].get<double>()), "%.0f") +
                   " % confidence interval of the mean (green), its target contour, the runs and the chosen point");
-  std::string fixed;
-  for (auto it = band["fixed"].begin(); it != band["fixed"].end(); ++it)
-    fixed += (fixed.empty() ? "" : ", ") + it.key() + " = " + num(it.value(), "%.4g");
+  const std::string fixed = bandFixedFactors(band);
   sec.text.push_back(
       "The band (report.json: surface/band) holds the settings whose predicted mean is within t·√(SE² + "
       "SE of the target²) of the target: the same rule as the sequential strategy's, with Student's "

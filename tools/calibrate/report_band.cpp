@@ -14,6 +14,13 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using report_format::num;
 
+std::string bandFixedFactors(const json& band) {
+  std::string fixed;
+  for (auto it = band["fixed"].begin(); it != band["fixed"].end(); ++it)
+    fixed += (fixed.empty() ? "" : ", ") + it.key() + " = " + num(it.value(), "%.4g");
+  return fixed;
+}
+
 void addBandPlot(ReportSection& sec, const json& band, const std::vector<std::vector<double>>& runs,
                  const std::vector<double>& chosenOnPlane, const json& chosenPredicted, const json& factors,
                  double target, const fs::path& png, json& report, const std::string& caption) {

@@ -10,6 +10,9 @@
 
 namespace repose::cli {
 
+/// The band's held factors in words, "C = 0.39, D = 0.1" (empty when the plane holds them all).
+std::string bandFixedFactors(const nlohmann::json& band);
+
 /// The band of settings consistent with the target (calibration_band.h's bandJson) as a plot:
 /// for two factors the band shaded on their plane with the model's target contour, the runs
 /// (`runs`: plane values then the response) and the chosen point; for one factor the predicted

@@ -151,9 +151,7 @@ ReportSection sequentialSection(json& report, const fs::path& plots) {
                      " = " + values(chosen["point"]) + ".");
   sec.tables.push_back(convergenceTable(s));
   sec.tables.push_back(runsTable(s, factors));
-  std::string fixed;
-  for (auto it = s["band"]["fixed"].begin(); it != s["band"]["fixed"].end(); ++it)
-    fixed += (fixed.empty() ? "" : ", ") + it.key() + " = " + num(it.value(), "%.4g");
+  const std::string fixed = bandFixedFactors(s["band"]);
   sec.text.push_back(
       "The band holds the settings whose predicted mean angle is within z·√(SD² + SE²) of the target, at " +
       num(json(100 * s["band"]["confidence"].get<double>()), "%.0f") + " % (SE " + num(s["target_se_deg"], "%.3g") +

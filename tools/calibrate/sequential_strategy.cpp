@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "calibration_band.h"
 #include "calibration_json.h"
@@ -55,8 +56,9 @@ class SequentialStrategy {
     for (unsigned r = 0; r < s_.replicates; ++r) initial.emplace_back(box_.size(), 0.0);
     if (!runBatch("initial", initial)) return std::nullopt;
     doe::LevelSetChoice choice;
+    std::optional<doe::GaussianProcess> last;  // the fit that made the last choice
     for (int step = 1;; ++step) {
-      const auto gp = fit();
+      const auto& gp = last.emplace(fit());
       choice = choose(gp);
       json& iteration = report_["sequential"]["iterations"].emplace_back(iterationJson(gp, choice));
       const std::size_t runs = x_.size();
@@ -94,7 +96,7 @@ class SequentialStrategy {
         throw std::runtime_error("sequential: every run of stage sequential-" + std::to_string(step) +
                                  " failed, so the search cannot go on (see the report's failed runs)");
     }
-    return verification(choice);
+    return verification(std::move(*last), choice);
   }
 
  private:
@@ -216,10 +218,10 @@ class SequentialStrategy {
 
   // The verification of the paper's workflow at the chosen point; a round that misses, with
   // rounds left, adds its repeats to the surrogate's runs, which then chooses again.
-  std::optional<std::vector<double>> verification(doe::LevelSetChoice choice) {
+  std::optional<std::vector<double>> verification(doe::GaussianProcess fitted, doe::LevelSetChoice choice) {
     const auto& v = c_.verification;
     std::vector<double> point = fullPoint(choice.point);
-    std::optional<doe::GaussianProcess> gp = fit();
+    std::optional<doe::GaussianProcess> gp = std::move(fitted);
     if (v.skip) {
       finish(*gp, choice);
       report_["verification"] = {{"skipped", true}};
